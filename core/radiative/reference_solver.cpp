@@ -2,12 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/common/error.h"
 #include "core/radiative/multiple_scattering.h"
 #include "core/radiative/table_cache.h"
 
 namespace skyrender {
+
+std::string reference_solver_version() {
+  const TableSizes t;
+  return "skyrender reference solver v" + std::to_string(kScatteringSolverVersion) + " tables r" + std::to_string(t.r) +
+         " mu_s" + std::to_string(t.mu_s) + " mu" + std::to_string(t.mu) + " phi" + std::to_string(t.phi) + " quad " +
+         std::to_string(t.quad_up) + "+" + std::to_string(t.quad_limb) + "+" + std::to_string(t.quad_down) + "x" +
+         std::to_string(t.quad_phi);
+}
 
 ReferenceSolver::ReferenceSolver(const Atmosphere& atmosphere, const SolverSettings& settings)
     : atm_(atmosphere), settings_(settings) {

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <string>
 
 #include "core/atmosphere/atmosphere.h"
 #include "core/models/atmosphere_model.h"
@@ -19,6 +20,11 @@
 #include "core/radiative/scattering_tables.h"
 
 namespace skyrender {
+
+// What identifies the solver's answers: its method version (kScatteringSolverVersion, bumped with
+// every change of what it computes) and its default table sizes. Anything derived from the solver
+// and stored (the thesis LUT) hashes this string, so a changed solver makes stored results stale.
+std::string reference_solver_version();
 
 struct SolverSettings {
   int scattering_orders = 0;        // 0 = converged; 1 = single scattering; 2 = up to second order; ...

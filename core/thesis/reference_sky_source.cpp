@@ -58,8 +58,9 @@ std::unique_ptr<AtmosphereModel> make_reference_sky_source(const AtmosphereParam
 }
 
 std::string reference_sky_source_version() {
-  // The solver has no version of its own yet; the project version and the settings stand in.
-  return std::string("sr_radiative ReferenceSolver (skyrender ") + SKYRENDER_VERSION + "), orders=converged, resolution=1";
+  // The solver's own version (its method and default tables) and the bake's settings of it; not
+  // the project version, so that a release that leaves the solver alone keeps the shipped LUT.
+  return reference_solver_version() + ", orders=converged, resolution=1";
 }
 
 }  // namespace skyrender

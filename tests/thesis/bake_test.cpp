@@ -8,6 +8,11 @@
 #include "core/thesis/bake_config.h"
 #include "core/thesis/lut_file.h"
 #include "core/thesis/synthetic_sky_model.h"
+#ifdef SKYRENDER_HAVE_REFERENCE_MODEL
+#include "core/radiative/reference_solver.h"
+#include "core/radiative/table_cache.h"
+#include "core/thesis/reference_sky_source.h"
+#endif
 #include "tests/thesis/test_lut.h"
 
 namespace skyrender {
@@ -67,6 +72,20 @@ TEST(Bake, InputHashCoversTheInputs) {
   EXPECT_NE(bake_input_hash(c, s2), h);
   EXPECT_EQ(bake_input_hash(c, s), h);
 }
+
+#ifdef SKYRENDER_HAVE_REFERENCE_MODEL
+// The reference source's version, which the input hash covers, is the solver's own: a change of
+// the solver's method (kScatteringSolverVersion) or of its default tables makes a LUT stale.
+TEST(Bake, ReferenceSourceVersionIsTheSolversVersion) {
+  const std::string solver = reference_solver_version();
+  EXPECT_NE(solver.find("v" + std::to_string(kScatteringSolverVersion) + " "), std::string::npos) << solver;
+  EXPECT_NE(solver.find("r" + std::to_string(TableSizes{}.r) + " "), std::string::npos) << solver;
+  EXPECT_EQ(reference_sky_source_version().rfind(solver, 0), 0u) << reference_sky_source_version();
+  BakeConfig c = test::small_synthetic_config();
+  c.source = SkySourceKind::kReference;
+  EXPECT_EQ(make_sky_source(c).version, reference_sky_source_version());
+}
+#endif
 
 std::string config_error(const std::string& yaml) {
   try {
