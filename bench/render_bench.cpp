@@ -121,13 +121,10 @@ void BM_RaycastPass(benchmark::State& state) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   Fixture& f = fixture();
   sr::FrameRenderer renderer(Fixture::kWidth, Fixture::kHeight, &f.terrain, f.tracer.get(), *f.lighting, false, sr::Rgb(0.1f));
-  auto none = sr::make_model("none", {});
-  sr::FrameImage image;
   double raycast_ms = 0;
   for (auto _ : state) {
-    const sr::FrameTimes t = renderer.render(f.setup, *none, image);
+    const sr::FrameTimes t = renderer.cast(f.setup);
     raycast_ms = t.raycast_ms;
-    // Time only the ray-cast pass: the shading of `none` is not part of this benchmark.
     state.SetIterationTime(t.raycast_ms / 1000.0);
   }
   state.counters["raycast_ms"] = raycast_ms;

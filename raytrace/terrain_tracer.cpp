@@ -7,6 +7,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <glm/geometric.hpp>
+
+#include "core/common/earth.h"
 #include "raytrace/embree_scene.h"
 
 namespace skyrender {
@@ -73,12 +76,53 @@ RTCIntersectContext coherent_context() {
   return context;
 }
 
+// The sphere about the Earth's centre that holds all of the terrain: every vertex sits at radius
+// R_g + h <= R_g + h_max (heightfield.h), and a ball is convex, so every point of a triangle (or of
+// a grid's bilinear patch, a convex combination of its four vertices) lies inside it too. A ray
+// that misses this sphere cannot meet the terrain, so a packet whose rays all miss it (the sky
+// half of a frame seen from above the mountains) is answered without Embree: exact, not a
+// heuristic. The 1 m margin covers the float rounding of the rays.
+struct BoundingSphere {
+  bool enabled = false;  // off for flat test terrain (no Earth centre)
+  glm::dvec3 centre{0.0};
+  double radius_m = 0.0;
+
+  static BoundingSphere of(const Heightfield& terrain) {
+    BoundingSphere b;
+    if (!terrain.follow_curvature || terrain.height_m.empty()) return b;
+    b.enabled = true;
+    b.centre = earth::centre();
+    b.radius_m = earth::kGroundRadius_m + std::max(0.0, static_cast<double>(terrain.max_height_m())) + 1.0;
+    return b;
+  }
+  // Whether the ray o + t d (t >= 0, d of any length) misses the sphere: |oc + t d|^2 = R^2 has no
+  // root t >= 0 when the origin is outside and the ray moves away from the centre (b >= 0), or
+  // when the quadratic a t^2 + 2 b t + c has no real root (b^2 < a c).
+  bool missed_by(const RayBatch& rays, int i) const {
+    const glm::dvec3 oc = glm::dvec3(rays.org_x[i], rays.org_y[i], rays.org_z[i]) - centre;
+    const glm::dvec3 d(rays.dir_x[i], rays.dir_y[i], rays.dir_z[i]);
+    const double a = glm::dot(d, d), b = glm::dot(oc, d), c = glm::dot(oc, oc) - radius_m * radius_m;
+    return c > 0.0 && (b >= 0.0 || b * b < a * c);
+  }
+  bool missed_by_all(const RayBatch& rays, int count) const {
+    if (!enabled) return false;
+    for (int i = 0; i < count; ++i)
+      if (!missed_by(rays, i)) return false;
+    return true;
+  }
+};
+
 class EmbreeTerrainTracer final : public TerrainTracer {
  public:
-  EmbreeTerrainTracer(const Heightfield& terrain, TerrainGeometryKind kind) : scene_(terrain, kind) {}
+  EmbreeTerrainTracer(const Heightfield& terrain, TerrainGeometryKind kind)
+      : scene_(terrain, kind), bounds_(BoundingSphere::of(terrain)) {}
 
   void intersect(const RayBatch& rays, HitBatch& hits) const override {
     const int count = lane_count(rays);
+    if (bounds_.missed_by_all(rays, count)) {
+      for (int i = 0; i < kLanes; ++i) hits.hit[i] = false, hits.t[i] = kInf;
+      return;
+    }
     const ValidMask valid = valid_mask(count);
     alignas(64) RTCRayHit16 packet;
     fill_packet(rays, count, packet.ray);
@@ -110,6 +154,7 @@ class EmbreeTerrainTracer final : public TerrainTracer {
 
  private:
   EmbreeScene scene_;
+  BoundingSphere bounds_;
 };
 
 }  // namespace

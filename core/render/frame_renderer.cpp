@@ -40,26 +40,35 @@ FrameRenderer::FrameRenderer(int width, int height, const Heightfield* terrain, 
     : width_(width), height_(height), terrain_(terrain), tracer_(tracer), lighting_(lighting), shadows_(shadows),
       ground_albedo_(ground_albedo), t_(static_cast<std::size_t>(width) * height), kind_(t_.size()), lit_(t_.size()) {}
 
-void FrameRenderer::cast_tile(const PinholeCamera& camera, int x0, int y0, int x1, int y1, const glm::dvec3& sun_world,
-                              std::uint64_t& shadow_rays) {
-  const glm::dvec3 origin = camera.pose().position_world;
+void FrameRenderer::cast_tile(const PixelDirections& directions, const glm::dvec3& origin, int x0, int y0, int x1, int y1,
+                              const glm::dvec3& sun_world, std::uint64_t& shadow_rays) {
   const double r0 = glm::length(origin - earth::centre());
   const glm::dvec3 up0 = (origin - earth::centre()) / r0;
+  const glm::vec3 up0_f(up0);
+  // Only rays below the observer's geometric horizon can meet the ground sphere; the margin
+  // covers the float rounding of mu (a ray just above it is tested exactly, in double, and missed).
+  const float mu_ground_max = static_cast<float>(earth::mu_horizon(r0)) + 1e-5f;
+  const float ox = static_cast<float>(origin.x), oy = static_cast<float>(origin.y), oz = static_cast<float>(origin.z);
   for (int by = y0; by < y1; by += kPacket) {
     for (int bx = x0; bx < x1; bx += kPacket) {
       RayBatch rays;
       int px[RayBatch::kSize], py[RayBatch::kSize];
-      glm::dvec3 dirs[RayBatch::kSize];
       rays.count = 0;
+      const int nx = std::min(kPacket, x1 - bx);
       for (int y = by; y < std::min(by + kPacket, y1); ++y) {
-        for (int x = bx; x < std::min(bx + kPacket, x1); ++x) {
+        const int i0 = rays.count;
+        if (nx == kPacket) {
+          directions.row_of_4(bx, y, rays.dir_x + i0, rays.dir_y + i0, rays.dir_z + i0);
+        } else {
+          for (int k = 0; k < nx; ++k) {
+            const glm::vec3 d = directions(bx + k, y);
+            rays.dir_x[i0 + k] = d.x, rays.dir_y[i0 + k] = d.y, rays.dir_z[i0 + k] = d.z;
+          }
+        }
+        for (int k = 0; k < nx; ++k) {
           const int i = rays.count++;
-          px[i] = x, py[i] = y;
-          dirs[i] = camera.direction(x + 0.5, y + 0.5);
-          rays.org_x[i] = static_cast<float>(origin.x), rays.org_y[i] = static_cast<float>(origin.y);
-          rays.org_z[i] = static_cast<float>(origin.z);
-          rays.dir_x[i] = static_cast<float>(dirs[i].x), rays.dir_y[i] = static_cast<float>(dirs[i].y);
-          rays.dir_z[i] = static_cast<float>(dirs[i].z);
+          px[i] = bx + k, py[i] = y;
+          rays.org_x[i] = ox, rays.org_y[i] = oy, rays.org_z[i] = oz;
           rays.tnear[i] = 0.0f;
           rays.tfar[i] = std::numeric_limits<float>::infinity();
         }
@@ -76,16 +85,18 @@ void FrameRenderer::cast_tile(const PinholeCamera& camera, int x0, int y0, int x
       int shadow_pixel[RayBatch::kSize];
       for (int i = 0; i < rays.count; ++i) {
         const std::size_t p = static_cast<std::size_t>(py[i]) * width_ + px[i];
-        const double t_ground = earth::distance_to_ground_m(r0, glm::dot(dirs[i], up0));
         double t = std::numeric_limits<double>::infinity();
         HitKind kind = HitKind::kSky;
         if (hits.hit[i]) t = hits.t[i], kind = HitKind::kTerrain;
-        if (t_ground >= 0.0 && t_ground < t) t = t_ground, kind = HitKind::kGround;
+        if (rays.dir_x[i] * up0_f.x + rays.dir_y[i] * up0_f.y + rays.dir_z[i] * up0_f.z < mu_ground_max) {
+          const double t_ground = earth::distance_to_ground_m(r0, glm::dot(glm::dvec3(rays.dir_x[i], rays.dir_y[i], rays.dir_z[i]), up0));
+          if (t_ground >= 0.0 && t_ground < t) t = t_ground, kind = HitKind::kGround;
+        }
         kind_[p] = kind;
         t_[p] = kind == HitKind::kSky ? 0.0f : static_cast<float>(t);
         lit_[p] = 1;
         if (kind == HitKind::kSky || !shadows_ || !tracer_) continue;
-        const glm::dvec3 hit = origin + t * dirs[i];
+        const glm::dvec3 hit = origin + t * glm::dvec3(rays.dir_x[i], rays.dir_y[i], rays.dir_z[i]);
         const glm::dvec3 up = earth::up(hit);
         if (glm::dot(up, sun_world) <= -0.2) { lit_[p] = 0; continue; }  // far below the horizon: no sun anyway
         // The occlusion ray starts half a metre above the surface to clear its own triangle
@@ -109,14 +120,13 @@ void FrameRenderer::cast_tile(const PinholeCamera& camera, int x0, int y0, int x
   }
 }
 
-void FrameRenderer::shade_tile(const PinholeCamera& camera, const SunFrame& frame, const glm::dvec3& sun_world,
-                               const AtmosphereModel& model, int x0, int y0, int x1, int y1, FrameImage& image,
-                               std::uint64_t& nonfinite) const {
-  const glm::dvec3 origin = camera.pose().position_world;
+void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dvec3& origin, const SunFrame& frame,
+                               const glm::dvec3& sun_world, const AtmosphereModel& model, int x0, int y0, int x1, int y1,
+                               FrameImage& image, std::uint64_t& nonfinite) const {
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * width_ + x;
-      const glm::dvec3 d = camera.direction(x + 0.5, y + 0.5);
+      const glm::dvec3 d(directions(x, y));
       const glm::dvec3 view = frame.to_sun_frame(d);
       if (kind_[p] == HitKind::kSky) {
         const Rgb sky = model.sky_radiance(view);
@@ -144,37 +154,42 @@ void FrameRenderer::shade_tile(const PinholeCamera& camera, const SunFrame& fram
   }
 }
 
-FrameTimes FrameRenderer::render(const FrameSetup& setup, AtmosphereModel& model, FrameImage& image) {
+FrameTimes FrameRenderer::cast(const FrameSetup& setup) {
   FrameTimes times;
-  if (image.width != width_ || image.height != height_) image = FrameImage(width_, height_);
-  const PinholeCamera camera(setup.pose, setup.vertical_fov_deg, width_, height_);
+  const PixelDirections directions(PinholeCamera(setup.pose, setup.vertical_fov_deg, width_, height_));
   const int tiles_x = (width_ + kTile - 1) / kTile, tiles_y = (height_ + kTile - 1) / kTile;
-  const tbb::blocked_range2d<int> tiles(0, tiles_y, 1, 0, tiles_x, 1);
-
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> shadow_rays{0};
-  tbb::parallel_for(tiles, [&](const tbb::blocked_range2d<int>& r) {
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
     std::uint64_t local = 0;
     for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
       for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx)
-        cast_tile(camera, tx * kTile, ty * kTile, std::min((tx + 1) * kTile, width_), std::min((ty + 1) * kTile, height_),
-                  setup.sun_world, local);
+        cast_tile(directions, setup.pose.position_world, tx * kTile, ty * kTile, std::min((tx + 1) * kTile, width_),
+                  std::min((ty + 1) * kTile, height_), setup.sun_world, local);
     shadow_rays += local;
   });
   times.raycast_ms = ms_since(t0);
   times.primary_rays = static_cast<std::uint64_t>(width_) * height_;
   times.shadow_rays = shadow_rays.load();
+  return times;
+}
 
-  t0 = std::chrono::steady_clock::now();
+FrameTimes FrameRenderer::render(const FrameSetup& setup, AtmosphereModel& model, FrameImage& image) {
+  if (image.width != width_ || image.height != height_) image = FrameImage(width_, height_);
+  FrameTimes times = cast(setup);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const PixelDirections directions(PinholeCamera(setup.pose, setup.vertical_fov_deg, width_, height_));
+  const int tiles_x = (width_ + kTile - 1) / kTile, tiles_y = (height_ + kTile - 1) / kTile;
   const SunFrame frame = make_sun_frame(setup.pose.position_world, setup.sun_world);
   model.prepare(setup.conditions);
   std::atomic<std::uint64_t> nonfinite{0};
-  tbb::parallel_for(tiles, [&](const tbb::blocked_range2d<int>& r) {
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
     std::uint64_t local = 0;
     for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
       for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx)
-        shade_tile(camera, frame, setup.sun_world, model, tx * kTile, ty * kTile, std::min((tx + 1) * kTile, width_),
-                   std::min((ty + 1) * kTile, height_), image, local);
+        shade_tile(directions, setup.pose.position_world, frame, setup.sun_world, model, tx * kTile, ty * kTile,
+                   std::min((tx + 1) * kTile, width_), std::min((ty + 1) * kTile, height_), image, local);
     nonfinite += local;
   });
   times.nonfinite_pixels = nonfinite.load();

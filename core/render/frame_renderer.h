@@ -54,16 +54,18 @@ class FrameRenderer {
                 bool shadows, Rgb ground_albedo);
 
   FrameTimes render(const FrameSetup& setup, AtmosphereModel& model, FrameImage& image);
+  // The ray-cast pass alone (render's first pass): fills hit_kinds() and hit_distances_m().
+  FrameTimes cast(const FrameSetup& setup);
 
   // The last frame's per-pixel hit kinds and distances (for tests and bench masks).
   const std::vector<HitKind>& hit_kinds() const { return kind_; }
   const std::vector<float>& hit_distances_m() const { return t_; }
 
  private:
-  void cast_tile(const PinholeCamera& camera, int x0, int y0, int x1, int y1, const glm::dvec3& sun_world,
-                 std::uint64_t& shadow_rays);
-  void shade_tile(const PinholeCamera& camera, const SunFrame& frame, const glm::dvec3& sun_world, const AtmosphereModel& model,
-                  int x0, int y0, int x1, int y1, FrameImage& image, std::uint64_t& nonfinite) const;
+  void cast_tile(const PixelDirections& directions, const glm::dvec3& origin, int x0, int y0, int x1, int y1,
+                 const glm::dvec3& sun_world, std::uint64_t& shadow_rays);
+  void shade_tile(const PixelDirections& directions, const glm::dvec3& origin, const SunFrame& frame, const glm::dvec3& sun_world,
+                  const AtmosphereModel& model, int x0, int y0, int x1, int y1, FrameImage& image, std::uint64_t& nonfinite) const;
 
   int width_, height_;
   const Heightfield* terrain_;

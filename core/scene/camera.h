@@ -2,6 +2,8 @@
 // The pinhole camera and its pose in the world frame (core/common/earth.h).
 #include <cmath>
 
+#include <vector>
+
 #include <glm/vec3.hpp>
 
 namespace skyrender {
@@ -26,11 +28,49 @@ class PinholeCamera {
     return d / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
   }
   const CameraPose& pose() const { return pose_; }
+  int width() const { return static_cast<int>(width_); }
+  int height() const { return static_cast<int>(height_); }
+  double half_width() const { return half_width_; }
+  double half_height() const { return half_height_; }
 
  private:
   CameraPose pose_;
   double width_, height_;
   double half_width_, half_height_;  // tan of the half field of view, horizontally and vertically
+};
+
+// The unit directions of every pixel centre of a frame, made incrementally in float: the pinhole
+// direction separates into a term of the row and a term of the column,
+//   d(i, j) = normalize(col[i] + row[j]),  col[i] = sx(i + 1/2) right,  row[j] = forward + sy(j + 1/2) up,
+// so a ray costs three adds and a reciprocal square root instead of PinholeCamera::direction's
+// divisions in double. Float is enough: the direction's error is ~1e-7 rad, 6 cm at 600 km, and
+// the renderer hands Embree float rays anyway. Both passes of a frame (ray cast, shade) read
+// the same function, so they agree to the bit.
+class PixelDirections {
+ public:
+  explicit PixelDirections(const PinholeCamera& camera);
+  glm::vec3 operator()(int x, int y) const {
+    const std::size_t i = static_cast<std::size_t>(x), j = static_cast<std::size_t>(y);
+    const float dx = col_x_[i] + row_x_[j], dy = col_y_[i] + row_y_[j], dz = col_z_[i] + row_z_[j];
+    const float inv = 1.0f / std::sqrt(dx * dx + dy * dy + dz * dz);
+    return {dx * inv, dy * inv, dz * inv};
+  }
+  // The 4 directions of pixels (x .. x+3, y), x + 3 < width, into out_x/y/z[0..3]: the same
+  // operations as operator() (so the same bits), written over lanes so that they vectorise (the
+  // square root and division of one scalar ray were the ray-cast pass's hot spot).
+  void row_of_4(int x, int y, float* out_x, float* out_y, float* out_z) const {
+    const std::size_t i = static_cast<std::size_t>(x), j = static_cast<std::size_t>(y);
+    float dx[4], dy[4], dz[4], inv[4];
+    for (int k = 0; k < 4; ++k) {
+      dx[k] = col_x_[i + k] + row_x_[j], dy[k] = col_y_[i + k] + row_y_[j], dz[k] = col_z_[i + k] + row_z_[j];
+    }
+    for (int k = 0; k < 4; ++k) inv[k] = 1.0f / std::sqrt(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]);
+    for (int k = 0; k < 4; ++k) out_x[k] = dx[k] * inv[k], out_y[k] = dy[k] * inv[k], out_z[k] = dz[k] * inv[k];
+  }
+
+ private:
+  // Structure of arrays, so that four neighbouring columns are one vector load.
+  std::vector<float> col_x_, col_y_, col_z_, row_x_, row_y_, row_z_;
 };
 
 }  // namespace skyrender

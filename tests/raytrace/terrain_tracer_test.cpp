@@ -2,6 +2,7 @@
 // brute-force double-precision intersection with every triangle of a small terrain.
 #include "raytrace/terrain_tracer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -234,6 +235,33 @@ TEST_P(TerrainTracerKinds, HorizontalRayAboveTheHighestPointMissesAndBelowItHits
   ASSERT_GE(below.size(), 3u);
   for (float t : trace(*tracer, above)) EXPECT_EQ(t, std::numeric_limits<float>::infinity());
   for (float t : trace(*tracer, below)) EXPECT_LT(t, 3.01e3);
+}
+
+// The tracer answers a packet that misses the terrain's bounding sphere (radius R_g + h_max) without
+// Embree (terrain_tracer.cpp). The rays at risk of a wrong cull are those whose closest approach to
+// the Earth's centre (perigee) lies just under the top of the sphere: a ray tangent to the Earth at
+// a point just inside the mountain under its highest sample, coming from up to 200 km away (from
+// above the mountain: the tangent rises D^2 / 2R), must hit it, no farther than that point.
+TEST_P(TerrainTracerKinds, RaysWhosePerigeeIsJustInsideThePeakHitIt) {
+  const Heightfield& hf = terrain();
+  const auto tracer = TerrainTracer::create(hf, GetParam());
+  const auto top = std::max_element(hf.height_m.begin(), hf.height_m.end()) - hf.height_m.begin();
+  const double top_x = (top % hf.width - 0.5 * (hf.width - 1)) * hf.spacing_m;
+  const double top_y = (top / hf.width - 0.5 * (hf.height - 1)) * hf.spacing_m;
+  std::vector<Ray> rays;
+  std::vector<double> distance_m;
+  for (double below_top_m : {0.3, 2.0}) {
+    const glm::dvec3 perigee = hf.world_position(top_x, top_y, hf.max_height_m() - below_top_m);
+    for (double away_m : {2e3, 20e3, 200e3})
+      for (double azimuth = 0; azimuth < 360; azimuth += 45) {
+        const glm::dvec3 tangent = direction(perigee, 0.0, azimuth);
+        rays.push_back({perigee - away_m * tangent, tangent});
+        distance_m.push_back(away_m);
+      }
+  }
+  const std::vector<float> t = trace(*tracer, rays);
+  for (std::size_t i = 0; i < rays.size(); ++i)
+    EXPECT_LE(t[i], distance_m[i] + 1.0) << "ray " << i << ", " << distance_m[i] << " m from its perigee";
 }
 
 TEST_P(TerrainTracerKinds, GrazingAndHorizontalRaysFrom30kmStayFinite) {

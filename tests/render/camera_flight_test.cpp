@@ -16,6 +16,39 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 double deg(double r) { return r * 180.0 / kPi; }
 
+// The renderer's float directions (PixelDirections) are PinholeCamera's to float precision, unit
+// length, and the vectorised row of four gives the same bits as four single calls (so the ray-cast
+// and shade passes agree on every pixel).
+TEST(PixelDirections, MatchThePinholeCameraAndTheRowOfFourMatchesSingleCalls) {
+  CameraPose pose;
+  pose.forward = glm::normalize(glm::dvec3(0.3, 0.9, -0.2));
+  pose.right = glm::normalize(glm::cross(pose.forward, glm::dvec3(0, 0, 1)));
+  pose.up = glm::cross(pose.right, pose.forward);
+  const PinholeCamera cam(pose, 40.0, 64, 36);
+  const PixelDirections dirs(cam);
+  double worst_rad = 0.0;
+  for (int y = 0; y < 36; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const glm::vec3 d = dirs(x, y);
+      EXPECT_NEAR(glm::length(glm::dvec3(d)), 1.0, 1e-6);
+      // The angle by atan2(|a x b|, a . b): acos of a dot product near 1 would turn the 1e-7 length
+      // error of a float unit vector into 5e-4 rad.
+      const glm::dvec3 a(d), b = cam.direction(x + 0.5, y + 0.5);
+      worst_rad = std::max(worst_rad, std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+      if (x % 4 == 0) {
+        float rx[4], ry[4], rz[4];
+        dirs.row_of_4(x, y, rx, ry, rz);
+        for (int k = 0; k < 4; ++k) {
+          const glm::vec3 single = dirs(x + k, y);
+          EXPECT_EQ(rx[k], single.x);
+          EXPECT_EQ(ry[k], single.y);
+          EXPECT_EQ(rz[k], single.z);
+        }
+      }
+    }
+  EXPECT_LT(worst_rad, 1e-6);  // float: ~1e-7 rad; a wrong pixel centre would be 1e-2
+}
+
 TEST(PinholeCamera, CentreRayIsForwardAndEdgesSpanTheFieldOfView) {
   const CameraPose pose = from_angles(earth::map_to_world(0, 0, 1000), 30.0, -5.0, 0.0);
   const PinholeCamera cam(pose, 40.0, 160, 90);
