@@ -4,6 +4,8 @@
 //   a 1 mm path has tau ~ 1e-8), else 1 - Fex.
 #include <cmath>
 
+#include "core/common/fast_exp.h"
+
 namespace skyrender {
 
 struct Extinction {
@@ -18,6 +20,26 @@ inline Extinction beer_lambert(double tau) {
   }
   const double t = std::exp(-tau);
   return {t, 1.0 - t};
+}
+
+// The same in float for the per-pixel path of the analytic models: fast_exp (core/common/fast_exp.h,
+// relative error <= 3e-7 for tau <= 1, <= 1e-5 up to 87, 0 beyond) instead of a double std::exp
+// per channel. Below tau = 1e-2 the scattered part is its series tau (1 - tau/2 + tau^2/6 -
+// tau^3/24) (truncation < tau^5/120, relative 1e-10): 1 - exp(-tau) in float would keep only
+// -log10(tau) + 7 digits of a short segment's in-scatter. A NaN or negative depth is no depth.
+struct ExtinctionF {
+  float transmittance;
+  float scattered;
+};
+
+inline ExtinctionF fast_beer_lambert(float tau) {
+  if (!(tau > 0.0f)) return {1.0f, 0.0f};
+  if (tau < 1e-2f) {
+    const float c = tau * (1.0f - tau * (0.5f - tau * (1.0f / 6.0f - tau * (1.0f / 24.0f))));
+    return {1.0f - c, c};
+  }
+  const float t = fast_exp(-tau);
+  return {t, 1.0f - t};
 }
 
 }  // namespace skyrender

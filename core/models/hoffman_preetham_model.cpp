@@ -88,6 +88,10 @@ class HoffmanPreethamModel final : public AtmosphereModel {
       // E_sun in Rgb units: k_c E0(lambda_c) tau_sun(lambda_c).
       sun_rgb_[i] = k[i] * e0[i] * preetham_sun_transmittance(T, c.sun_zenith_rad, lambda_nm);
     }
+    for (std::size_t i = 0; i < kRgbChannels; ++i) {
+      rayleigh_weight_[i] = static_cast<float>(beta_R_per_m_[i] / beta_ext_per_m_[i] * sun_rgb_[i]);
+      mie_weight_[i] = static_cast<float>(beta_M_per_m_[i] / beta_ext_per_m_[i] * sun_rgb_[i]);
+    }
     sun_dir_ = {std::sin(c.sun_zenith_rad), 0.0, std::cos(c.sun_zenith_rad)};
     observer_radius_m_ = params_.ground_radius_m + std::max(0.0, c.observer_altitude_m);
     mu_horizon_ = earth::mu_horizon(observer_radius_m_);
@@ -111,19 +115,21 @@ class HoffmanPreethamModel final : public AtmosphereModel {
   SegmentLight segment(const glm::dvec3& view, double length_m) const override {
     const double s_m = std::max(0.0, length_m);  // also maps NaN to 0
     const double cos_theta = glm::dot(view, sun_dir_);
-    const double pR = rayleigh_phase_per_sr(cos_theta);
-    const double pM = henyey_greenstein_phase_per_sr(cos_theta, params_.aerosol_g);
-    SegmentLight out;
-    ChannelValues fex{}, lin{};
+    const float pR = static_cast<float>(rayleigh_phase_per_sr(cos_theta));
+    const float pM = static_cast<float>(henyey_greenstein_phase_per_sr(cos_theta, params_.aerosol_g));
+    float fex[kRgbChannels], lin[kRgbChannels];
     for (std::size_t i = 0; i < kRgbChannels; ++i) {
       // Fex = exp(-(beta_R + beta_M) s);
-      // Lin = (beta_R p_R + beta_M p_M) / (beta_R + beta_M) * E_sun * (1 - Fex).
-      const Extinction e = beer_lambert(beta_ext_per_m_[i] * s_m);
+      // Lin = (beta_R p_R + beta_M p_M) / (beta_R + beta_M) * E_sun * (1 - Fex), the constant
+      // factors beta_x / (beta_R + beta_M) * E_sun made once per frame (prepare). In float with
+      // fast_beer_lambert: the pixel is stored in float anyway.
+      const ExtinctionF e = fast_beer_lambert(static_cast<float>(beta_ext_per_m_[i] * s_m));
       fex[i] = e.transmittance;
-      lin[i] = (beta_R_per_m_[i] * pR + beta_M_per_m_[i] * pM) / beta_ext_per_m_[i] * sun_rgb_[i] * e.scattered;
+      lin[i] = (rayleigh_weight_[i] * pR + mie_weight_[i] * pM) * e.scattered;
     }
-    out.transmittance = channels_as_rgb(fex);
-    out.inscatter = Rgb{static_cast<float>(lin[0]), static_cast<float>(lin[1]), static_cast<float>(lin[2])};
+    SegmentLight out;
+    out.transmittance = Rgb{fex[0], fex[1], fex[2]};
+    out.inscatter = Rgb{lin[0], lin[1], lin[2]};
     return out;
   }
 
@@ -149,6 +155,7 @@ class HoffmanPreethamModel final : public AtmosphereModel {
   SkyConditions conditions_{};
   ChannelValues beta_R_per_m_{}, beta_M_per_m_{}, beta_ext_per_m_{};
   ChannelValues sun_rgb_{};     // k_c E_sun(lambda_c) at the ground, Rgb units
+  float rayleigh_weight_[kRgbChannels]{}, mie_weight_[kRgbChannels]{};  // beta_x / beta_ext * E_sun
   ChannelValues ground_rgb_{};  // albedo / pi * E_sun cos(theta_s), Rgb radiance units
   glm::dvec3 sun_dir_{0.0, 0.0, 1.0};
   double observer_radius_m_ = earth::kGroundRadius_m;

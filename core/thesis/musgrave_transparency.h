@@ -9,6 +9,8 @@
 // z2 - z1, including 0 and 1e-12 m, and needs no switch.
 #include <cmath>
 
+#include "core/common/fast_exp.h"
+
 namespace skyrender {
 
 // (1 - exp(-u)) / u, the mean of exp(-t) over t in [0, u] (u may be negative); 1 at u = 0.
@@ -20,11 +22,12 @@ inline double mean_of_exp_over(double u) {
 
 // The same in float, for the per-pixel segment, without expm1 (2-3 times the cost of exp): for
 // |u| < 0.1 the series 1 - u/2 + u^2/6 - u^3/24 + u^4/120 (truncation < u^5/720 = 1.4e-8), above
-// it (1 - e^-u) / u, whose cancellation costs < 1e-7 / 0.095 = 1e-6 relative. Float is what the
+// it (1 - e^-u) / u, whose cancellation costs < 1e-7 / 0.095 = 1e-6 relative, with fast_exp
+// (core/common/fast_exp.h: <= 1e-5 relative, a third of std::exp's cost). Float is what the
 // transmittance is stored in.
 inline float mean_of_exp_over_f(float u) {
   if (std::abs(u) < 0.1f) return 1.0f + u * (-0.5f + u * (1.0f / 6.0f + u * (-1.0f / 24.0f + u * (1.0f / 120.0f))));
-  return (1.0f - std::exp(-u)) / u;
+  return (1.0f - fast_exp(-u)) / u;
 }
 
 // <rho> = exp(-z1/H) * (1 - exp(-(z2 - z1)/H)) / ((z2 - z1)/H), dimensionless.

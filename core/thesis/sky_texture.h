@@ -34,8 +34,10 @@ class SkyTexture {
   Rgb lookup(double remapped_zenith_rad, double abs_azimuth_rad) const {
     // Written so that a NaN lands on texel 0 (std::clamp would pass it on to the int conversion).
     const auto unit = [](double t) { return t > 0.0 ? (t < 1.0 ? t : 1.0) : 0.0; };
-    const double u = unit(remapped_zenith_rad / (0.5 * earth::kPi)) * (kRows - 1);
-    const double v = unit(abs_azimuth_rad / earth::kPi) * (kCols - 1);
+    // Multiplications by the reciprocals, not divisions: this runs for every pixel.
+    constexpr double kInvHalfPi = 2.0 / earth::kPi, kInvPi = 1.0 / earth::kPi;
+    const double u = unit(remapped_zenith_rad * kInvHalfPi) * (kRows - 1);
+    const double v = unit(abs_azimuth_rad * kInvPi) * (kCols - 1);
     const int r0 = std::min(static_cast<int>(u), kRows - 2), c0 = std::min(static_cast<int>(v), kCols - 2);
     const float fu = static_cast<float>(u - r0), fv = static_cast<float>(v - c0);
     const Rgb top = at(r0, c0) * (1.0f - fv) + at(r0, c0 + 1) * fv;

@@ -12,7 +12,7 @@
 #include "core/thesis/bake.h"
 #include "core/thesis/bake_config.h"
 #include "core/thesis/fast_angles.h"
-#include "core/thesis/fast_exp.h"
+#include "core/common/fast_exp.h"
 #include "core/thesis/gamut.h"
 #include "core/thesis/lut_file.h"
 #include "core/thesis/musgrave_transparency.h"

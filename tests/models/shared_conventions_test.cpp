@@ -108,6 +108,22 @@ TEST(PreethamSunlight, TransmittanceFollowsAppendixOne) {
   EXPECT_GT(preetham_sun_transmittance(3.0, kPi / 2.0, 680.0), 0.0);
 }
 
+// The float per-pixel form against the double one over every depth a frame meets (1 mm of air to
+// far beyond opaque): both parts within 1e-5 relative (fast_exp's bound), across the series switch.
+TEST(BeerLambert, FloatFormMatchesTheDoubleForm) {
+  for (double tau = 1e-9; tau < 80.0; tau *= 1.013) {
+    const float tf = static_cast<float>(tau);
+    const Extinction d = beer_lambert(static_cast<double>(tf));
+    const ExtinctionF f = fast_beer_lambert(tf);
+    EXPECT_NEAR(f.transmittance, d.transmittance, 1e-5 * d.transmittance + 1e-7) << tau;
+    EXPECT_NEAR(f.scattered, d.scattered, 1e-5 * d.scattered) << tau;
+  }
+  EXPECT_EQ(fast_beer_lambert(0.0f).transmittance, 1.0f);
+  EXPECT_EQ(fast_beer_lambert(NAN).scattered, 0.0f);
+  EXPECT_EQ(fast_beer_lambert(200.0f).transmittance, 0.0f);
+  EXPECT_EQ(fast_beer_lambert(INFINITY).scattered, 1.0f);
+}
+
 TEST(BeerLambert, ComplementIsAccurateForTinyAndLargeDepths) {
   // 1 mm of sea-level air: 1 - exp(-tau) = tau (1 - tau/2) to double precision.
   const double tau = 1.36e-8;

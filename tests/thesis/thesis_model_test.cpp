@@ -211,7 +211,7 @@ TEST(FastAngles, WithinTheirStatedErrors) {
 }  // namespace
 }  // namespace skyrender
 
-#include "core/thesis/fast_exp.h"
+#include "core/common/fast_exp.h"
 
 namespace skyrender {
 namespace {
@@ -223,7 +223,7 @@ TEST(FastExp, WithinItsStatedErrors) {
   }
   for (double x = -87.0; x <= 87.0; x += 0.01) {
     const double e = std::exp(static_cast<double>(static_cast<float>(x)));
-    EXPECT_NEAR(fast_exp(static_cast<float>(x)), e, 1e-5 * e) << x;
+    EXPECT_NEAR(fast_exp(static_cast<float>(x)), e, 5e-7 * e) << x;  // the Cody-Waite reduction
   }
   EXPECT_EQ(fast_exp(0.0f), 1.0f);
   EXPECT_EQ(fast_exp(-100.0f), 0.0f);
