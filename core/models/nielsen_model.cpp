@@ -168,15 +168,16 @@ class NielsenModel final : public AtmosphereModel {
     const double cos_t = glm::dot(view, sun_dir_);
     const double pR = nielsen_rayleigh_phase_per_sr(cos_t);
     const double pM = henyey_greenstein_phase_per_sr(cos_t, params_.aerosol_g);
-    ChannelValues fex{}, lin{};
+    float fex[kRgbChannels], lin[kRgbChannels];
     for (std::size_t i = 0; i < kRgbChannels; ++i) {
+      // In float with fast_beer_lambert (beer_lambert.h): the pixel is stored in float anyway.
       const double tau = beta_R_per_m_[i] * s.rayleigh_m + beta_M_per_m_[i] * s.mie_m;
-      const Extinction e = beer_lambert(tau);
+      const ExtinctionF e = fast_beer_lambert(static_cast<float>(tau));
       fex[i] = e.transmittance;
-      lin[i] = (beta_R_per_m_[i] * pR + beta_M_per_m_[i] * pM) / (beta_R_per_m_[i] + beta_M_per_m_[i]) * sun_rgb_[i] *
-               e.scattered;
+      lin[i] = static_cast<float>((beta_R_per_m_[i] * pR + beta_M_per_m_[i] * pM) / (beta_R_per_m_[i] + beta_M_per_m_[i]) *
+                                  sun_rgb_[i]) * e.scattered;
     }
-    return SegmentLight{channels_as_rgb(fex), channels_as_rgb(lin)};
+    return SegmentLight{Rgb{fex[0], fex[1], fex[2]}, Rgb{lin[0], lin[1], lin[2]}};
   }
 
   Rgb light(const glm::dvec3& view, const OpticalLengths& s, bool ground) const {

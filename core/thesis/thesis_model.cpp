@@ -11,7 +11,7 @@
 #include "core/thesis/atmosphere_hash.h"
 #include "core/thesis/bake.h"
 #include "core/thesis/bake_config.h"
-#include "core/thesis/fast_angles.h"
+#include "core/common/fast_angles.h"
 #include "core/common/fast_exp.h"
 #include "core/thesis/gamut.h"
 #include "core/thesis/lut_file.h"

@@ -191,7 +191,7 @@ TEST(Gamut, DesaturatesTowardLuminanceKeepingIt) {
 }  // namespace
 }  // namespace skyrender
 
-#include "core/thesis/fast_angles.h"
+#include "core/common/fast_angles.h"
 
 namespace skyrender {
 namespace {
