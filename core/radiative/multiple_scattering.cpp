@@ -15,7 +15,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxOrders = 40;
 constexpr double kTailTolerance = 0.01;
-constexpr double kInternalStepScale = 1.5;  // the nodes' rays: coarser than the answers' (smooth sources)
 
 // Gauss-Legendre nodes and weights on [a, b] (Newton on the Legendre recurrence).
 void gauss_legendre(int n, double a, double b, std::vector<double>& x, std::vector<double>& w) {
@@ -100,7 +99,12 @@ class OrderSolver {
  public:
   // n: the tables' sizes (outputs); qn: the incoming quadrature's sizes (its quad_* fields).
   OrderSolver(const Atmosphere& atm, const TableSizes& n, const TableSizes& qn)
-      : atm_(atm), n_(n), qn_(qn), grid_(n, atm.ground_radius_m(), atm.top_radius_m()), rays_(atm, grid_, kInternalStepScale) {
+      : atm_(atm),
+        n_(n),
+        qn_(qn),
+        grid_(n, atm.ground_radius_m(), atm.top_radius_m()),
+        rays_(atm, grid_, kInternalStepScale),
+        g_(atm.parameters().aerosol_g) {
     const int half = qn.quad_phi / 2;
     for (int i = 0; i < n.r; ++i) {
       const double r = grid_.r_at(i);
@@ -111,9 +115,10 @@ class OrderSolver {
       //   K2[o][q][l][k] = integral of P(o . w) over the cells of (q, +phi_k) and (q, -phi_k),
       // a cell spanning its Gauss-Legendre weight in mu (the weights tile the segment) and 2 pi / N in
       // azimuth. Cells within 40 deg of o, where the Cornette-Shanks peak varies within a cell, are
-      // integrated on 6 x 6 sub-samples, the others by their centre. The kernel then integrates P to
-      // 1 within 0.2 % without any renormalisation, which would inflate the side and back lobes
-      // whenever a coarse rule misses part of the forward peak.
+      // integrated on 6 x 6 sub-samples, the others by their centre. The cells then hold P's integral
+      // to within 2 % (full quadrature) or 10 % (the coarse one of orders >= 3), and what they miss is
+      // put back in proportion below (measured at T = 10, order 2: renormalising or not, or 16 x 16
+      // sub-samples everywhere, changes the sky radiance by < 0.3 %).
       const ZenithQuadrature& zq = quad_.back();
       const int nq = static_cast<int>(zq.mu.size());
       const std::vector<double>& lo = zq.lo;
@@ -148,7 +153,7 @@ class OrderSolver {
               k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k] = static_cast<float>(v);
             }
           }
-          // What the cells still miss (< 2 %, near the poles of the grid) is put back in proportion.
+          // What the cells still miss is put back in proportion (see above).
           double norm = 0.0;
           for (int q = 0; q < nq; ++q)
             for (int k = 0; k <= half; ++k) norm += k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k];
@@ -200,17 +205,21 @@ class OrderSolver {
       }
       t.moments[node] = m;
       t.sky_irradiance[node] = e;
-      // Aerosol convolution A_M[o][l] = sum_q sum_k K2[o][q][l][k] L[q][k].
+      // Aerosol convolution A_M[o][l] = sum_q sum_k K2[o][q][l][k] L[q][k], stored as A_M / S(nu_ol),
+      // nu_ol the cosine of the angle between the node's outgoing direction and the sun (the view
+      // rays interpolate what is stored, which must be smooth: scattering_tables.h).
       const std::vector<float>& k2 = kernels_[i];
       for (int o = 0; o < n_.mu; ++o) {
+        const double mo = grid_.mu_at(o), so = std::sqrt(std::max(0.0, 1.0 - mo * mo));
         for (int l = 0; l < n_.phi; ++l) {
+          const double nu_ol = mo * mu_s + so * ss * std::cos(grid_.phi_at(l));
           FloatSpectrum a(0.0f);
           for (int q = 0; q < nq; ++q) {
             const float* kk = &k2[((static_cast<std::size_t>(o) * nq + q) * n_.phi + l) * (half + 1)];
             const FloatSpectrum* lq = &L[static_cast<std::size_t>(q) * (half + 1)];
             for (int k = 0; k <= half; ++k) a.add_scaled(lq[k], kk[k]);
           }
-          t.aerosol[(node * n_.mu + o) * n_.phi + l] = a;
+          t.aerosol[(node * n_.mu + o) * n_.phi + l] = a * static_cast<float>(1.0 / aerosol_interpolation_shape(g_, nu_ol));
         }
       }
     });
@@ -228,6 +237,7 @@ class OrderSolver {
   RayIntegrator rays_;
   std::vector<ZenithQuadrature> quad_;
   std::vector<std::vector<float>> kernels_;
+  double g_;  // the aerosol asymmetry, for the interpolation shape S
 };
 
 }  // namespace
@@ -235,7 +245,8 @@ class OrderSolver {
 ScatteringTables precompute_scattering(const Atmosphere& atm, const TableSizes& sizes, int orders, ScatteringReport* report) {
   // Orders 1 and 2 (whose radiance still holds the sharp aureole of single scattering) use the
   // full incoming quadrature; from order 3 on the radiance is smooth and a quadrature with half the
-  // nodes per dimension integrates it as well (measured: < 0.1 % change at T = 10).
+  // nodes per dimension is used (measured at T = 10, sky radiance at the ground: the full one for
+  // every order changes it by 0.2-0.5 %, toward the Monte Carlo, for 3.5 times the precomputation).
   const OrderSolver solver(atm, sizes, sizes);
   TableSizes coarse = sizes;
   coarse.quad_up = std::max(2, sizes.quad_up / 2);

@@ -21,6 +21,16 @@
 
 namespace skyrender {
 
+// The step scale of the precomputation's own rays (RayIntegrator step_scale): intervals no taller
+// than 0.5 (600 m + 0.3 z) and no longer than half a mean free path at the bluest wavelength. Why
+// so fine: Simpson's rule overestimates an exponentially falling integrand (transmittance times
+// the aerosol density, which falls by e every 1.2 km of height), by 0.5 % over an interval of 2
+// e-foldings and 2 % over 3; the former 1.5 let upward rays in the haze span 2-3 e-foldings, and
+// their radiance came out up to 2 % high in T = 10 haze (against a 0.05 step, same tables), an
+// excess that every order fed into the next (most of the former +2 % of the sky radiance against
+// the Monte Carlo). Measured at T = 10: 0.5 and 0.25 give the same sky radiance within 0.03 %.
+inline constexpr double kInternalStepScale = 0.5;
+
 struct ScatteringReport {
   int orders_computed = 0;
   double tail_fraction = 0.0;  // the largest (over wavelength) share of the added tail estimate

@@ -137,7 +137,9 @@ FloatSpectrum RayIntegrator::multiple_scattering_density(const ScatteringTables&
     }
   }
   const double z = r_m - Rg_;
-  const float nr = static_cast<float>(atm_.molecular_density(z)), na = static_cast<float>(atm_.aerosol_density(z));
+  // The table holds A_M / S(nu) (scattering_tables.h): the shape goes back at this point's exact nu.
+  const float shape = static_cast<float>(aerosol_interpolation_shape(atm_.parameters().aerosol_g, nu));
+  const float nr = static_cast<float>(atm_.molecular_density(z)), na = static_cast<float>(atm_.aerosol_density(z)) * shape;
   FloatSpectrum j;
   for (std::size_t i = 0; i < kSpectrumSamples; ++i)
     j.v[i] = nr * beta_r_.v[i] * rayleigh.v[i] + na * beta_a_sca_.v[i] * aerosol.v[i];

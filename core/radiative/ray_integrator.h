@@ -41,7 +41,7 @@ using RayStepObserver = std::function<void(double t_m, const FloatSpectrum& insc
 
 class RayIntegrator {
  public:
-  // step_scale > 1 coarsens the intervals (the precomputation's internal rays use 2).
+  // step_scale scales the intervals (the precomputation's own rays use kInternalStepScale, 0.5).
   RayIntegrator(const Atmosphere& atmosphere, const TableGrid& grid, double step_scale = 1.0);
 
   // The ray from radius r (mu = cos view zenith), the sun at mu_s, nu = cos(view, sun); the first

@@ -53,6 +53,12 @@ struct Reader {
 
 }  // namespace
 
+double aerosol_interpolation_shape(double g, double nu) {
+  // 3/(8 pi) (1 - h^2)/(2 + h^2) (1 + nu^2) / (1 + h^2 - 2 h nu)^1.5 with h = g^2.
+  const double h = g * g, h2 = h * h;
+  return 3.0 / (8.0 * kPi) * (1.0 - h2) / (2.0 + h2) * (1.0 + nu * nu) / std::pow(1.0 + h2 - 2.0 * h * nu, 1.5);
+}
+
 TableSizes TableSizes::scaled(double s) {
   TableSizes n;
   auto sc = [s](int v, int min) { return std::max(min, static_cast<int>(std::lround(v * s))); };
@@ -70,10 +76,14 @@ TableSizes TableSizes::scaled(double s) {
 TableGrid::TableGrid(const TableSizes& sizes, double ground_radius_m, double top_radius_m)
     : n_(sizes), Rg_(ground_radius_m), Rt_(top_radius_m) {}
 
-// Altitude of the radius nodes: z = h0 ((1 + Z / h0)^x - 1), x uniform in [0, 1], h0 = 500 m:
-// equally spaced in log(1 + z / h0), i.e. about 450 m apart at the ground (where the 1.2 km aerosol
-// layer makes the radiance field change fastest) and a third of the altitude higher up.
-constexpr double kRadiusWarp_m = 500.0;
+// Altitude of the radius nodes: z = h0 ((1 + Z / h0)^x - 1), x uniform in [0, 1], h0 = 100 m:
+// equally spaced in log(1 + z / h0), i.e. 40 m apart at the ground, ~0.4 z higher up. Why so dense
+// at the ground: the radiance of near-horizontal directions changes within metres of it (looking
+// slightly down, the ground at z = 0, hazy air a few km long just above), and A_M of those
+// directions is far from linear in r there. Measured at T = 10, sun 45 deg, view 80/90 deg from
+// the ground: h0 = 500 m (143 m at the ground) gave 0.2-0.7 % less sky radiance than h0 = 20, 50
+// or 100 m (which agree within 0.05 %), and the Monte Carlo sides with the latter.
+constexpr double kRadiusWarp_m = 100.0;
 
 double TableGrid::r_at(int i) const {
   const double x = static_cast<double>(i) / (n_.r - 1);

@@ -8,7 +8,9 @@
 //     part of the scattering density of orders >= 2 follows exactly for any direction w_o:
 //        integral P_R(w_o . w) L(w) dw = 3 / (16 pi) (m0 + w_o^T M w_o);
 //   * the aerosol (Cornette-Shanks) convolution of the same radiance, A_M(r, mu_s, mu, phi) =
-//     integral P_M(w_o . w) L(w) dw, over outgoing directions (mu, azimuth phi from the sun's);
+//     integral P_M(w_o . w) L(w) dw, over outgoing directions (mu, azimuth phi from the sun's),
+//     stored divided by its shape around the sun S(nu) (aerosol_interpolation_shape below), so that
+//     what is interpolated is smooth;
 //   * the diffuse sky irradiance on a horizontal surface E_sky(r, mu_s) (all orders), whose
 //     r = R_g row is also the ground's irradiance from the sky.
 //
@@ -25,7 +27,7 @@ namespace skyrender {
 
 // Sizes of the tables and of the direction quadrature (multiplied by the resolution scale).
 struct TableSizes {
-  int r = 20;          // radius nodes, equally spaced in log(1 + z / 500 m)
+  int r = 20;          // radius nodes, equally spaced in log(1 + z / 100 m)
   int mu_s = 24;       // sun zenith nodes, uniform in angle over [0, kMaxSunZenith]
   int mu = 32;         // outgoing view zenith nodes of A_M, denser towards the horizon
   int phi = 13;        // outgoing azimuth nodes of A_M, uniform over [0, pi]; must be quad_phi / 2 + 1
@@ -38,6 +40,18 @@ struct TableSizes {
 };
 
 inline constexpr double kMaxSunZenith_rad = 120.0 * 3.14159265358979323846 / 180.0;
+
+// The shape that A_M inherits from the forward peak, as a function of nu = cos(angle to the sun):
+//   S(nu) = Cornette-Shanks(nu) with asymmetry g^2 (sr^-1, > 0 everywhere),
+// the phase function of two successive scatterings (exactly so for Henyey-Greenstein), i.e. how
+// the sharpest part of A_M, the second order's convolution of the single-scattering aureole, falls
+// off with the angle to the sun. Why: A_M falls off steeply and convexly away from the sun (like
+// P_M's theta^-3 tail), so interpolating A_M itself linearly on the 5-15 deg outgoing grid
+// overestimated it (measured at T = 10, order 2, ground, sun 45 deg, 550 nm, against a 240 x 360
+// direction quadrature of the same order-1 radiance: +2.0 % on average over the upper hemisphere,
+// +2.4 % at 74 deg from the sun, 8.8 % at worst); A_M / S is nearly flat there: +0.5 % on average,
+// +0.01 % at 74 deg, 2.4 % at worst (near the sun).
+double aerosol_interpolation_shape(double g, double nu);
 
 // Moments of the incoming radiance at one (r, mu_s) node; the sun frame's y-symmetry makes the
 // xy and yz moments vanish.

@@ -35,6 +35,16 @@ glm::dvec3 rotate_about(const glm::dvec3& w, double c, double phi) {
   return glm::normalize(c * w + s * (std::cos(phi) * u + std::sin(phi) * v));
 }
 
+// Cornette-Shanks = Henyey-Greenstein * 3 (1 + c^2) / (2 (2 + g^2)): accept HG samples with
+// probability (1 + c^2) / 2 (the ratio over its maximum, reached at c = +-1).
+double sample_cornette_shanks_cos(double g, Rng& rng) {
+  while (true) {
+    const double k = (1.0 - g * g) / (1.0 - g + 2.0 * g * rng.uniform());
+    const double c = std::clamp((1.0 + g * g - k * k) / (2.0 * g), -1.0, 1.0);
+    if (2.0 * rng.uniform() < 1.0 + c * c) return c;
+  }
+}
+
 class PathTracer {
  public:
   PathTracer(const Atmosphere& atm, std::size_t band, const glm::dvec3& sun)
@@ -131,18 +141,17 @@ class PathTracer {
     const double s = std::sqrt(q * q / 4.0 + 1.0);
     return std::clamp(std::cbrt(-q / 2.0 + s) + std::cbrt(-q / 2.0 - s), -1.0, 1.0);
   }
-  // Cornette-Shanks = Henyey-Greenstein * 3 (1 + c^2) / (2 (2 + g^2)): accept HG samples with
-  // probability (1 + c^2) / 2.
-  double sample_cornette_shanks(Rng& rng) const {
-    while (true) {
-      const double k = (1.0 - g_ * g_) / (1.0 - g_ + 2.0 * g_ * rng.uniform());
-      const double c = std::clamp((1.0 + g_ * g_ - k * k) / (2.0 * g_), -1.0, 1.0);
-      if (2.0 * rng.uniform() < 1.0 + c * c) return c;
-    }
-  }
+  double sample_cornette_shanks(Rng& rng) const { return sample_cornette_shanks_cos(g_, rng); }
 };
 
 }  // namespace
+
+std::vector<double> cornette_shanks_cosines(double g, std::size_t count, std::uint64_t seed) {
+  Rng rng{seed * 0x9E3779B97F4A7C15ull};
+  std::vector<double> c(count);
+  for (double& v : c) v = sample_cornette_shanks_cos(g, rng);
+  return c;
+}
 
 MonteCarloEstimate monte_carlo_radiance(const Atmosphere& atm, double r_m, double mu, double mu_s, double nu,
                                         std::size_t band, std::uint64_t paths, std::uint64_t seed, int max_events) {

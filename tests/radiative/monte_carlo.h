@@ -12,6 +12,7 @@
 // Each path has its own random stream seeded by its index, and paths are summed in chunks in a
 // fixed order, so the estimate does not depend on thread count.
 #include <cstdint>
+#include <vector>
 
 #include "core/atmosphere/atmosphere.h"
 
@@ -27,5 +28,9 @@ struct MonteCarloEstimate {
 MonteCarloEstimate monte_carlo_radiance(const Atmosphere& atmosphere, double r_m, double mu, double mu_s, double nu,
                                         std::size_t band, std::uint64_t paths, std::uint64_t seed = 1,
                                         int max_events = 1000);
+
+// `count` scattering-angle cosines drawn by the tracer's own Cornette-Shanks sampler (asymmetry g),
+// for checking it against the phase function.
+std::vector<double> cornette_shanks_cosines(double g, std::size_t count, std::uint64_t seed = 1);
 
 }  // namespace skyrender::testing

@@ -1,6 +1,7 @@
 // The reference solver against analytic limits, conservation, symmetry and its own consistency.
 #include "core/radiative/reference_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -323,6 +324,45 @@ TEST(ReferenceSolver, TablesAreCachedOnDisk) {
   EXPECT_FALSE(fourth.loaded_from_cache());
   EXPECT_EQ(first.sky_radiance(r, 0.5, 0.6, 0.2), fourth.sky_radiance(r, 0.5, 0.6, 0.2));
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace skyrender
+
+namespace skyrender {
+namespace {
+
+// The precomputation's own rays (step kInternalStepScale) against rays with a tenth of that step,
+// at T = 10 (the thickest haze, where Simpson's rule on the exponentially falling integrand errs
+// most), single scattering (the same integrand shape as every order's): within 0.2 % at every
+// tested ray from the ground and from 1 km. The former step 1.5 gave up to +0.33 % here (and up to
+// +2 % on the rays of the orders >= 2, whose source is not dimmed by the sun's transmittance), an
+// excess each order fed into the next (docs/reference-solver.md, "Accuracy").
+TEST(ReferenceSolver, InternalRayStepIsConvergedInTheThickestHaze) {
+  const Atmosphere a(reference(10.0));
+  const TableSizes n;
+  const TableGrid grid(n, a.ground_radius_m(), a.top_radius_m());
+  const RayIntegrator coarse(a, grid, kInternalStepScale), fine(a, grid, 0.1 * kInternalStepScale);
+  LightSources sun;
+  sun.single_scattering = true;
+  sun.ground_direct_sun = true;
+  const double theta_s = 45 * kDeg;
+  double worst = 0.0;
+  for (double z_m : {0.0, 1000.0}) {
+    for (double theta_deg : {0.0, 30.0, 60.0, 80.0, 89.0, 100.0}) {
+      if (z_m == 0.0 && theta_deg > 90.0) continue;  // from the ground, the ground alone
+      for (double phi_deg : {0.0, 90.0, 180.0}) {
+        const double th = theta_deg * kDeg, nu = nu_of(th, phi_deg * kDeg, theta_s), r = a.ground_radius_m() + z_m;
+        const FloatSpectrum lc = coarse.integrate(r, std::cos(th), std::cos(theta_s), nu, 1e30, sun, true).inscatter;
+        const FloatSpectrum lf = fine.integrate(r, std::cos(th), std::cos(theta_s), nu, 1e30, sun, true).inscatter;
+        for (std::size_t band : {0u, 4u, 19u, 34u}) {
+          worst = std::max(worst, std::abs(lc.v[band] / lf.v[band] - 1.0));
+          EXPECT_NEAR(lc.v[band] / lf.v[band], 1.0, 2e-3) << z_m << " " << theta_deg << " " << phi_deg << " band " << band;
+        }
+      }
+    }
+  }
+  std::printf("internal step %.2f against %.3f: worst %.3f %%\n", kInternalStepScale, 0.1 * kInternalStepScale, 100.0 * worst);
 }
 
 }  // namespace
