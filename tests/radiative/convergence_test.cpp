@@ -27,10 +27,10 @@ double luminance_of(const ReferenceSolver& s, const View& v) {
   return spectrum_to_xyz(s.sky_radiance(r, std::cos(th), std::cos(ts), nu)).Y;
 }
 
-// Known failure (docs/reference-solver.md, "Convergence"): at the ground, near the horizon and in
-// the aureole the default tables are converged to ~1 %, not 0.5 % (measured: -0.58 % at 85 deg,
-// -0.92 % at 88 deg, +0.62 % at 25 deg from a sun at 70 deg; every 6 km view within 0.05 %). It also
-// takes ~4 minutes on a loaded 2-core machine. Disabled until the tables are refined; run with
+// Known failure (docs/reference-solver.md, "Convergence"): at the ground near the horizon the
+// default tables are converged to ~1 %, not 0.5 % (measured with solver version 2: -0.67 % at 85 deg,
+// -0.79 % at 88 deg, +0.31 % at 25 deg from a sun at 70 deg; every 6 km view within 0.05 %). It also
+// takes ~5 minutes on a loaded 2-core machine. Disabled until the tables are refined; run with
 // --gtest_also_run_disabled_tests.
 TEST(ReferenceSolverConvergence, DISABLED_RefinedTablesChangeRadianceBelowHalfAPercent) {
   AtmosphereParameters p;
