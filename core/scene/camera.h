@@ -4,6 +4,10 @@
 
 #include <vector>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #include <glm/vec3.hpp>
 
 namespace skyrender {
@@ -60,12 +64,25 @@ class PixelDirections {
   // square root and division of one scalar ray were the ray-cast pass's hot spot).
   void row_of_4(int x, int y, float* out_x, float* out_y, float* out_z) const {
     const std::size_t i = static_cast<std::size_t>(x), j = static_cast<std::size_t>(y);
+#if defined(__SSE2__)
+    // SSE by hand: GCC's auto-vectorised loop moved every lane through the stack. sqrtps and
+    // divps round exactly like sqrtss and divss, so the bits are operator()'s.
+    const __m128 dx = _mm_add_ps(_mm_loadu_ps(&col_x_[i]), _mm_set1_ps(row_x_[j]));
+    const __m128 dy = _mm_add_ps(_mm_loadu_ps(&col_y_[i]), _mm_set1_ps(row_y_[j]));
+    const __m128 dz = _mm_add_ps(_mm_loadu_ps(&col_z_[i]), _mm_set1_ps(row_z_[j]));
+    const __m128 n2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)), _mm_mul_ps(dz, dz));
+    const __m128 inv = _mm_div_ps(_mm_set1_ps(1.0f), _mm_sqrt_ps(n2));
+    _mm_storeu_ps(out_x, _mm_mul_ps(dx, inv));
+    _mm_storeu_ps(out_y, _mm_mul_ps(dy, inv));
+    _mm_storeu_ps(out_z, _mm_mul_ps(dz, inv));
+#else
     float dx[4], dy[4], dz[4], inv[4];
     for (int k = 0; k < 4; ++k) {
       dx[k] = col_x_[i + k] + row_x_[j], dy[k] = col_y_[i + k] + row_y_[j], dz[k] = col_z_[i + k] + row_z_[j];
     }
     for (int k = 0; k < 4; ++k) inv[k] = 1.0f / std::sqrt(dx[k] * dx[k] + dy[k] * dy[k] + dz[k] * dz[k]);
     for (int k = 0; k < 4; ++k) out_x[k] = dx[k] * inv[k], out_y[k] = dy[k] * inv[k], out_z[k] = dz[k] * inv[k];
+#endif
   }
 
  private:
