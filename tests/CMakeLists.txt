@@ -12,6 +12,12 @@ function(skyrender_add_gtest name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
+  # Sanitized code runs 5-10 times slower (the reference solver's tables most of all): the same
+  # tests get three times the time, so that a loaded CI machine does not turn a pass into a
+  # timeout (Determinism took 501 s of 600 under ASan with another job running).
+  if(SKYRENDER_SANITIZE)
+    math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 3")
+  endif()
   # An empty LABELS value would swallow the next property name (the tests got the label
   # "TIMEOUT" and no timeout): add LABELS only when there are labels.
   set(_props TIMEOUT ${ARG_TIMEOUT})
