@@ -10,6 +10,7 @@
 #include <ostream>
 #include <random>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -111,6 +112,12 @@ Heightfield small_terrain() {
 }
 
 // A unit direction from local elevation and azimuth (from east, counter-clockwise) at a point.
+// Map coordinates (m) of the highest sample of a heightfield.
+std::pair<double, double> highest_sample_map_m(const Heightfield& hf) {
+  const auto top = std::max_element(hf.height_m.begin(), hf.height_m.end()) - hf.height_m.begin();
+  return {(top % hf.width - 0.5 * (hf.width - 1)) * hf.spacing_m, (top / hf.width - 0.5 * (hf.height - 1)) * hf.spacing_m};
+}
+
 glm::dvec3 direction(const glm::dvec3& at, double elevation_deg, double azimuth_deg) {
   const glm::dvec3 up = earth::up(at);
   const glm::dvec3 east = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), up));
@@ -210,10 +217,7 @@ TEST_P(TerrainTracerKinds, RaysPointingUpMiss) {
 TEST_P(TerrainTracerKinds, HorizontalRayAboveTheHighestPointMissesAndBelowItHits) {
   const Heightfield& hf = terrain();
   const auto tracer = TerrainTracer::create(hf, GetParam());
-  // The highest sample.
-  const auto top = std::max_element(hf.height_m.begin(), hf.height_m.end()) - hf.height_m.begin();
-  const double top_x = (top % hf.width - 0.5 * (hf.width - 1)) * hf.spacing_m;
-  const double top_y = (top / hf.width - 0.5 * (hf.height - 1)) * hf.spacing_m;
+  const auto [top_x, top_y] = highest_sample_map_m(hf);
   const glm::dvec3 peak = hf.world_position(top_x, top_y, hf.max_height_m());
   std::vector<Ray> above, below;
   for (double azimuth = 0; azimuth < 360; azimuth += 22.5) {
@@ -245,9 +249,7 @@ TEST_P(TerrainTracerKinds, HorizontalRayAboveTheHighestPointMissesAndBelowItHits
 TEST_P(TerrainTracerKinds, RaysWhosePerigeeIsJustInsideThePeakHitIt) {
   const Heightfield& hf = terrain();
   const auto tracer = TerrainTracer::create(hf, GetParam());
-  const auto top = std::max_element(hf.height_m.begin(), hf.height_m.end()) - hf.height_m.begin();
-  const double top_x = (top % hf.width - 0.5 * (hf.width - 1)) * hf.spacing_m;
-  const double top_y = (top / hf.width - 0.5 * (hf.height - 1)) * hf.spacing_m;
+  const auto [top_x, top_y] = highest_sample_map_m(hf);
   std::vector<Ray> rays;
   std::vector<double> distance_m;
   for (double below_top_m : {0.3, 2.0}) {
@@ -278,9 +280,7 @@ TEST_P(TerrainTracerKinds, GrazingAndHorizontalRaysFrom30kmStayFinite) {
   for (float t : trace(*tracer, rays)) EXPECT_EQ(t, std::numeric_limits<float>::infinity());
   // Rays grazing the terrain itself: from just above the highest point, slightly down, in all
   // directions; they may hit or miss but must agree with the brute force reference.
-  const auto top = std::max_element(hf.height_m.begin(), hf.height_m.end()) - hf.height_m.begin();
-  const double top_x = (top % hf.width - 0.5 * (hf.width - 1)) * hf.spacing_m;
-  const double top_y = (top / hf.width - 0.5 * (hf.height - 1)) * hf.spacing_m;
+  const auto [top_x, top_y] = highest_sample_map_m(hf);
   const glm::dvec3 low_org = hf.world_position(top_x, top_y, hf.max_height_m() + 2.0);
   std::vector<Ray> grazing;
   for (double azimuth = 0; azimuth < 360; azimuth += 15) grazing.push_back({low_org, direction(low_org, -2.0, azimuth)});
