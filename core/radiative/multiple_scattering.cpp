@@ -65,6 +65,12 @@ ZenithQuadrature zenith_quadrature(const TableSizes& n, double mu_h) {
   return q;
 }
 
+// The traced rays of one table node (OrderSolver::trace_rays): rays [q][k], their nodes in one vector.
+struct NodeRays {
+  std::vector<TracedNode> nodes;
+  std::vector<TracedRay> rays;
+};
+
 // One order's results at every node.
 struct OrderResult {
   ScatteringTables field;  // moments and aerosol of L_n; sky_irradiance E_n [r][mu_s]
@@ -106,10 +112,13 @@ class OrderSolver {
         rays_(atm, grid_, kInternalStepScale),
         g_(atm.parameters().aerosol_g) {
     const int half = qn.quad_phi / 2;
-    for (int i = 0; i < n.r; ++i) {
+    quad_.resize(n.r);
+    kernels_.resize(n.r);
+    // One radius per task (each writes only its own quadrature and kernel): deterministic.
+    tbb::parallel_for(0, n.r, [&](int i) {
       const double r = grid_.r_at(i);
       const double mu_h = i == 0 ? 0.0 : -std::sqrt(std::max(0.0, 1.0 - std::pow(atm.ground_radius_m() / r, 2)));
-      quad_.push_back(zenith_quadrature(qn, mu_h));
+      quad_[i] = zenith_quadrature(qn, mu_h);
       // Aerosol kernel per outgoing direction (zenith node o, azimuth node l), incoming zenith node q
       // and incoming azimuth pair +-phi_k (L is even in azimuth):
       //   K2[o][q][l][k] = integral of P(o . w) over the cells of (q, +phi_k) and (q, -phi_k),
@@ -119,7 +128,7 @@ class OrderSolver {
       // to within 2 % (full quadrature) or 10 % (the coarse one of orders >= 3), and what they miss is
       // put back in proportion below (measured at T = 10, order 2: renormalising or not, or 16 x 16
       // sub-samples everywhere, changes the sky radiance by < 0.3 %).
-      const ZenithQuadrature& zq = quad_.back();
+      const ZenithQuadrature& zq = quad_[i];
       const int nq = static_cast<int>(zq.mu.size());
       const std::vector<double>& lo = zq.lo;
       const std::vector<double>& hi = zq.hi;
@@ -162,12 +171,41 @@ class OrderSolver {
               k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k] /= static_cast<float>(norm);
         }
       }
-      kernels_.push_back(std::move(k2));
-    }
+      kernels_[i] = std::move(k2);
+    });
   }
 
-  // L_n at every node and quadrature direction from the given sources, reduced to the tables.
-  ScatteringTables solve(const LightSources& sources) const {
+  // Every ray of every node traced once (RayIntegrator::trace), for solve() with sources without
+  // single scattering: the orders >= 3 all march the same rays through the same atmosphere, and
+  // re-reading the traced nodes leaves out the march, the columns and the table coordinates (about
+  // 2/3 of a ray's work) from every order after the first, with the same bits.
+  std::vector<NodeRays> trace_rays() const {
+    const std::size_t nodes = static_cast<std::size_t>(n_.r) * n_.mu_s;
+    std::vector<NodeRays> traced(nodes);
+    const int half = qn_.quad_phi / 2;
+    tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t node) {
+      const int i = static_cast<int>(node / n_.mu_s), j = static_cast<int>(node % n_.mu_s);
+      const double r = grid_.r_at(i), mu_s = grid_.mu_s_at(j), ss = std::sqrt(std::max(0.0, 1.0 - mu_s * mu_s));
+      const ZenithQuadrature& zq = quad_[i];
+      const int nq = static_cast<int>(zq.mu.size());
+      NodeRays& t = traced[node];
+      t.rays.resize(static_cast<std::size_t>(nq) * (half + 1));
+      for (int q = 0; q < nq; ++q) {
+        if (zq.w[q] == 0.0) continue;
+        const double mu = zq.mu[q], sq = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+        for (int k = 0; k <= half; ++k) {
+          const double nu = mu * mu_s + sq * ss * std::cos(2.0 * kPi * k / qn_.quad_phi);
+          t.rays[static_cast<std::size_t>(q) * (half + 1) + k] = rays_.trace(r, mu, mu_s, nu, 1e30, true, t.nodes);
+        }
+      }
+      t.nodes.shrink_to_fit();
+    });
+    return traced;
+  }
+
+  // L_n at every node and quadrature direction from the given sources, reduced to the tables; with
+  // `traced` (trace_rays(), sources without single scattering) the rays are read, not marched.
+  ScatteringTables solve(const LightSources& sources, const std::vector<NodeRays>* traced = nullptr) const {
     ScatteringTables t;
     t.sizes = n_;
     const std::size_t nodes = static_cast<std::size_t>(n_.r) * n_.mu_s;
@@ -189,8 +227,10 @@ class OrderSolver {
         for (int k = 0; k <= half; ++k) {
           const double phi = 2.0 * kPi * k / qn_.quad_phi;
           const double nu = mu * mu_s + sq * ss * std::cos(phi);
-          const FloatSpectrum l = rays_.integrate(r, mu, mu_s, nu, 1e30, sources, true).inscatter;
-          L[static_cast<std::size_t>(q) * (half + 1) + k] = l;
+          const std::size_t ray = static_cast<std::size_t>(q) * (half + 1) + k;
+          const FloatSpectrum l = traced ? rays_.read((*traced)[node].rays[ray], (*traced)[node].nodes, sources)
+                                         : rays_.integrate(r, mu, mu_s, nu, 1e30, sources, true).inscatter;
+          L[ray] = l;
           // The pair +-phi (once for 0 and pi): moments of w w^T L, the y-moments cancel.
           const float w = static_cast<float>(zq.w[q] * ((k == 0 || k == half) ? 1.0 : 2.0));
           const float cx = static_cast<float>(sq * std::cos(phi)), cy = static_cast<float>(sq * std::sin(phi)),
@@ -270,6 +310,7 @@ ScatteringTables precompute_scattering(const Atmosphere& atm, const TableSizes& 
   double tail_share = 0.0;
   const int max_orders = orders > 0 ? orders : kMaxOrders;
   std::vector<FloatSpectrum> ground_prev;
+  std::vector<NodeRays> traced;
   while (n < max_orders) {
     // prev = L_n: its field feeds order n + 1.
     add_scaled(total, prev, one);
@@ -278,7 +319,9 @@ ScatteringTables precompute_scattering(const Atmosphere& atm, const TableSizes& 
     LightSources next;
     next.field = &prev;
     next.ground_sky = &ground_prev;
-    ScatteringTables cur = (n + 1 >= 3 ? smooth_solver : solver).solve(next);  // L_{n+1}
+    // Orders >= 3: the coarse quadrature's rays, traced once before the first of them.
+    if (n + 1 >= 3 && traced.empty()) traced = smooth_solver.trace_rays();
+    ScatteringTables cur = n + 1 >= 3 ? smooth_solver.solve(next, &traced) : solver.solve(next);  // L_{n+1}
     ++n;
     for (std::size_t i = 0; i < cur.sky_irradiance.size(); ++i) sky.sky_irradiance[i] += cur.sky_irradiance[i];
     const FloatSpectrum size = total_m0(cur);

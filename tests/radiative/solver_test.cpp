@@ -367,3 +367,46 @@ TEST(ReferenceSolver, InternalRayStepIsConvergedInTheThickestHaze) {
 
 }  // namespace
 }  // namespace skyrender
+
+namespace skyrender {
+namespace {
+
+// The precomputation reads its rays of orders >= 3 from traces (RayIntegrator::trace, read): the
+// same nodes, columns and table reads as integrate(), so the same bits, for sources without single
+// scattering, whole rays and clipped ones, with and without the ground, above and below the horizon
+// and with the sun below it.
+TEST(ReferenceSolver, TracedRaysGiveTheBitsOfIntegrate) {
+  const ReferenceSolver& s = solver(reference(3.0), 3, 0.6);
+  const Atmosphere& a = s.atmosphere();
+  const TableGrid grid(s.tables().sizes, a.ground_radius_m(), a.top_radius_m());
+  const RayIntegrator rays(a, grid, kInternalStepScale);
+  LightSources field;
+  field.field = &s.tables();
+  field.ground_sky = &s.tables().ground_sky_irradiance;
+  std::vector<TracedNode> nodes;
+  int compared = 0, bright = 0;
+  for (double z_m : {0.0, 1000.0, 30000.0}) {
+    for (double theta_deg : {0.0, 45.0, 85.0, 89.9, 90.0, 95.0, 120.0, 180.0}) {
+      for (double theta_s_deg : {30.0, 89.0, 100.0}) {
+        for (double length_m : {1e30, 5000.0}) {
+          for (bool ground : {true, false}) {
+            const double th = theta_deg * kDeg, ts = theta_s_deg * kDeg, r = a.ground_radius_m() + z_m;
+            const double nu = nu_of(th, 60 * kDeg, ts);
+            const RayAnswer direct = rays.integrate(r, std::cos(th), std::cos(ts), nu, length_m, field, ground);
+            const TracedRay ray = rays.trace(r, std::cos(th), std::cos(ts), nu, length_m, ground, nodes);
+            const FloatSpectrum read = rays.read(ray, nodes, field);
+            if (direct.inscatter.max() > 0.0f) ++bright;  // not when it starts on the ground looking down
+            for (std::size_t i = 0; i < kSpectrumSamples; ++i)
+              ASSERT_EQ(read.v[i], direct.inscatter.v[i]) << z_m << " " << theta_deg << " " << theta_s_deg << " " << length_m << " band " << i;
+            ++compared;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(compared, 3 * 8 * 3 * 2 * 2);
+  EXPECT_EQ(bright, compared - 3 * 3 * 2);  // dark: from the ground looking down (3 zeniths), the ground left out
+}
+
+}  // namespace
+}  // namespace skyrender
