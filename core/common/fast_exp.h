@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/common/float4.h"
+
 namespace skyrender {
 
 inline float fast_exp(float x) {
@@ -24,6 +26,22 @@ inline float fast_exp(float x) {
       1.0f + g * (1.0f + g * (0.5f + g * (1.0f / 6.0f + g * (1.0f / 24.0f + g * (1.0f / 120.0f + g * (1.0f / 720.0f))))));
   const float scale = std::bit_cast<float>(static_cast<std::uint32_t>(static_cast<std::int32_t>(n) + 127) << 23);
   return p * scale;
+}
+
+// fast_exp on four lanes: the same operations in the same order, so every lane's bits equal
+// fast_exp's (tested); out-of-range lanes are computed on a clamped argument and then replaced.
+inline Float4 fast_exp(Float4 x) {
+  const Float4 in_range = x >= Float4(-87.0f);  // false for NaN too -> 0
+  const Float4 xc = max(min(x, Float4(88.0f)), Float4(-87.0f));
+  const Float4 t = xc * Float4(1.44269504f);
+  const Float4 n = (t + Float4(12582912.0f)) - Float4(12582912.0f);
+  const Float4 g = (xc - n * Float4(0.693145752f)) - n * Float4(1.42860682e-6f);
+  const Float4 p =
+      Float4(1.0f) +
+      g * (Float4(1.0f) +
+           g * (Float4(0.5f) +
+                g * (Float4(1.0f / 6.0f) + g * (Float4(1.0f / 24.0f) + g * (Float4(1.0f / 120.0f) + g * Float4(1.0f / 720.0f))))));
+  return select(in_range, p * exp2_of_integer(n), Float4(0.0f));
 }
 
 }  // namespace skyrender

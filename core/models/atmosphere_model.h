@@ -11,6 +11,10 @@
 //                               L_observed = L_object * transmittance + inscatter.
 //   3. prepare(conditions):     per-frame set-up (sky maps, tables), done once per frame and only
 //                               when the conditions changed; never per pixel.
+// Questions 1 and 2 also come in batch form (sky_radiance_batch, segment_batch): the renderer asks
+// for one tile's sky pixels, or its object pixels, at a time, in float, so that a model's per-pixel
+// work runs on four lanes at once (core/common/float4.h) instead of one virtual call per pixel in
+// double. The batch answers agree with the per-direction ones to float precision (tested per model).
 //
 // Directions are unit vectors in the *sun frame* of the observer: +z the local zenith, +x the
 // horizontal direction of the sun's azimuth, +y = z cross x. The sun is at
@@ -52,6 +56,41 @@ struct SegmentSpectrum {
   Spectrum inscatter{0.0};
 };
 
+// A batch of view rays: up to kCapacity unit directions in the sun frame and, for segment
+// questions, their lengths (m), in float (the pixel is stored in float), as a structure of arrays
+// so that a model can read four neighbouring lanes as one vector. `count` lanes are used; pad()
+// copies the last used lane into the rest of the last group of four, so a four-lane loop over
+// padded_count() lanes never reads garbage (its answers there are simply not used).
+struct ViewBatch {
+  static constexpr int kCapacity = 256;  // one 16 x 16 tile of the renderer
+  int count = 0;
+  alignas(16) float x[kCapacity];
+  alignas(16) float y[kCapacity];
+  alignas(16) float z[kCapacity];
+  alignas(16) float length_m[kCapacity];
+
+  void push(float x_, float y_, float z_, float length_m_) {
+    x[count] = x_, y[count] = y_, z[count] = z_, length_m[count] = length_m_;
+    ++count;
+  }
+  int padded_count() const { return (count + 3) & ~3; }
+  void pad() {
+    if (count == 0) return;
+    for (int i = count; i < padded_count(); ++i)
+      x[i] = x[count - 1], y[i] = y[count - 1], z[i] = z[count - 1], length_m[i] = length_m[count - 1];
+  }
+};
+
+// One Rgb per lane of a ViewBatch, structure of arrays.
+struct RgbBatch {
+  alignas(16) float r[ViewBatch::kCapacity];
+  alignas(16) float g[ViewBatch::kCapacity];
+  alignas(16) float b[ViewBatch::kCapacity];
+
+  Rgb at(int i) const { return {r[i], g[i], b[i]}; }
+  void set(int i, Rgb c) { r[i] = c.r, g[i] = c.g, b[i] = c.b; }
+};
+
 class AtmosphereModel {
  public:
   virtual ~AtmosphereModel() = default;
@@ -74,6 +113,20 @@ class AtmosphereModel {
   // See the file comment. Only valid after prepare().
   virtual Rgb sky_radiance(const glm::dvec3& view_sun_frame) const = 0;
   virtual SegmentLight segment(const glm::dvec3& view_sun_frame, double length_m) const = 0;
+
+  // The batch forms, lanes [0, views.count) (a model may also fill the padding lanes). The defaults
+  // ask the per-direction forms lane by lane, in double; the analytic models and the thesis model
+  // override them with four-lane float code.
+  virtual void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const {
+    for (int i = 0; i < views.count; ++i) radiance.set(i, sky_radiance(glm::dvec3(views.x[i], views.y[i], views.z[i])));
+  }
+  virtual void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const {
+    for (int i = 0; i < views.count; ++i) {
+      const SegmentLight s = segment(glm::dvec3(views.x[i], views.y[i], views.z[i]), views.length_m[i]);
+      transmittance.set(i, s.transmittance);
+      inscatter.set(i, s.inscatter);
+    }
+  }
 
   // Spectral models (the reference solver) also answer spectrally; the others return nullopt.
   virtual std::optional<Spectrum> sky_spectrum(const glm::dvec3&) const { return std::nullopt; }

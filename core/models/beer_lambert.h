@@ -42,4 +42,21 @@ inline ExtinctionF fast_beer_lambert(float tau) {
   return {t, 1.0f - t};
 }
 
+// fast_beer_lambert on four lanes, lane for lane the same bits (tested): both branches are
+// computed and the lane's own is selected.
+struct ExtinctionF4 {
+  Float4 transmittance;
+  Float4 scattered;
+};
+
+inline ExtinctionF4 fast_beer_lambert(Float4 tau) {
+  const Float4 positive = tau > Float4(0.0f);  // false for NaN: no depth
+  const Float4 small = tau < Float4(1e-2f);
+  const Float4 c = tau * (Float4(1.0f) - tau * (Float4(0.5f) - tau * (Float4(1.0f / 6.0f) - tau * Float4(1.0f / 24.0f))));
+  const Float4 t = fast_exp(-tau);
+  const Float4 transmittance = select(small, Float4(1.0f) - c, t);
+  const Float4 scattered = select(small, c, Float4(1.0f) - t);
+  return {select(positive, transmittance, Float4(1.0f)), select(positive, scattered, Float4(0.0f))};
+}
+
 }  // namespace skyrender

@@ -93,12 +93,25 @@ class HoffmanPreethamModel final : public AtmosphereModel {
       mie_weight_[i] = static_cast<float>(beta_M_per_m_[i] / beta_ext_per_m_[i] * sun_rgb_[i]);
     }
     sun_dir_ = {std::sin(c.sun_zenith_rad), 0.0, std::cos(c.sun_zenith_rad)};
+    for (std::size_t i = 0; i < kRgbChannels; ++i) beta_ext_f_[i] = static_cast<float>(beta_ext_per_m_[i]);
     observer_radius_m_ = params_.ground_radius_m + std::max(0.0, c.observer_altitude_m);
     mu_horizon_ = earth::mu_horizon(observer_radius_m_);
     // The ground under the model's sun: L0 = albedo / pi * E_sun * cos(theta_s) (Lambert).
     const double cos_sun = std::max(0.0, std::cos(c.sun_zenith_rad));
     for (std::size_t i = 0; i < kRgbChannels; ++i)
       ground_rgb_[i] = params_.ground_albedo / earth::kPi * sun_rgb_[i] * cos_sun;
+    // The batch path's geometry in float, each term formed in double once per frame:
+    // dome distance s = (2 R H + H^2) / (R mu + sqrt(R^2 mu^2 + 2 R H + H^2)) (the file's formula
+    // without its cancellation), distance to the ground d = (r^2 - R^2) / (-r mu + sqrt(r^2 mu^2 -
+    // (r^2 - R^2))) for a view below the geometric horizon.
+    {
+      const double R = params_.ground_radius_m, H = params_.rayleigh_scale_height_m, r = observer_radius_m_;
+      dome_R_ = static_cast<float>(R);
+      dome_c_ = static_cast<float>(2.0 * R * H + H * H);
+      observer_r_ = static_cast<float>(r);
+      observer_c_ = static_cast<float>((r - R) * (r + R));
+      mu_horizon_f_ = static_cast<float>(mu_horizon_);
+    }
     return true;
   }
 
@@ -110,6 +123,39 @@ class HoffmanPreethamModel final : public AtmosphereModel {
     }
     const double s_m = hoffman_preetham_dome_distance_m(mu, params_.ground_radius_m, params_.rayleigh_scale_height_m);
     return light(view, s_m, /*with_ground=*/false);
+  }
+
+  void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
+    const Float4 ground[3] = {Float4(static_cast<float>(ground_rgb_[0])), Float4(static_cast<float>(ground_rgb_[1])),
+                              Float4(static_cast<float>(ground_rgb_[2]))};
+    for (int i = 0; i < views.padded_count(); i += 4) {
+      const Float4 mu = Float4::load(views.z + i);
+      const Float4 below = mu < Float4(mu_horizon_f_);
+      // Above the geometric horizon: the dome at mu clamped to >= 0.
+      const Float4 m = max(mu, Float4(0.0f));
+      const Float4 R_m = Float4(dome_R_) * m;
+      const Float4 s_dome = Float4(dome_c_) / (R_m + sqrt(R_m * R_m + Float4(dome_c_)));
+      // Below it: the ground from the observer; a grazing view (negative discriminant by rounding)
+      // takes the tangent point -r mu.
+      const Float4 r_mu = Float4(observer_r_) * mu;
+      const Float4 disc = r_mu * r_mu - Float4(observer_c_);
+      const Float4 s_ground = select(disc > Float4(0.0f), Float4(observer_c_) / (sqrt(max(disc, Float4(0.0f))) - r_mu), -r_mu);
+      const Float4 s = select(below, max(s_ground, Float4(0.0f)), s_dome);
+      Float4 t[3], l[3];
+      scatter(Float4::load(views.x + i), mu, s, t, l);
+      (select(below, ground[0] * t[0], Float4(0.0f)) + l[0]).store(radiance.r + i);
+      (select(below, ground[1] * t[1], Float4(0.0f)) + l[1]).store(radiance.g + i);
+      (select(below, ground[2] * t[2], Float4(0.0f)) + l[2]).store(radiance.b + i);
+    }
+  }
+
+  void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
+    for (int i = 0; i < views.padded_count(); i += 4) {
+      Float4 t[3], l[3];
+      scatter(Float4::load(views.x + i), Float4::load(views.z + i), max(Float4::load(views.length_m + i), Float4(0.0f)), t, l);
+      t[0].store(transmittance.r + i), t[1].store(transmittance.g + i), t[2].store(transmittance.b + i);
+      l[0].store(inscatter.r + i), l[1].store(inscatter.g + i), l[2].store(inscatter.b + i);
+    }
   }
 
   SegmentLight segment(const glm::dvec3& view, double length_m) const override {
@@ -142,6 +188,19 @@ class HoffmanPreethamModel final : public AtmosphereModel {
     return -r * mu - std::sqrt(disc);
   }
 
+  // Fex and Lin (the file's equations) on four lanes: views with sun-frame x and z (the sun has no
+  // y), path lengths s_m >= 0.
+  void scatter(Float4 view_x, Float4 view_z, Float4 s_m, Float4 (&fex)[3], Float4 (&lin)[3]) const {
+    const Float4 cos_theta = view_x * Float4(static_cast<float>(sun_dir_.x)) + view_z * Float4(static_cast<float>(sun_dir_.z));
+    const Float4 pR = rayleigh_phase_per_sr(cos_theta);
+    const Float4 pM = henyey_greenstein_phase_per_sr(cos_theta, static_cast<float>(params_.aerosol_g));
+    for (std::size_t c = 0; c < kRgbChannels; ++c) {
+      const ExtinctionF4 e = fast_beer_lambert(Float4(beta_ext_f_[c]) * s_m);
+      fex[c] = e.transmittance;
+      lin[c] = (Float4(rayleigh_weight_[c]) * pR + Float4(mie_weight_[c]) * pM) * e.scattered;
+    }
+  }
+
   Rgb light(const glm::dvec3& view, double s_m, bool with_ground) const {
     const SegmentLight seg = segment(view, s_m);
     if (!with_ground) return seg.inscatter;
@@ -160,6 +219,11 @@ class HoffmanPreethamModel final : public AtmosphereModel {
   glm::dvec3 sun_dir_{0.0, 0.0, 1.0};
   double observer_radius_m_ = earth::kGroundRadius_m;
   double mu_horizon_ = 0.0;
+  // The batch path's per-frame constants (prepare).
+  float beta_ext_f_[kRgbChannels]{};
+  float dome_R_ = 0.0f, dome_c_ = 0.0f;          // R, 2 R H + H^2
+  float observer_r_ = 0.0f, observer_c_ = 0.0f;  // r, r^2 - R^2
+  float mu_horizon_f_ = 0.0f;
 };
 
 }  // namespace

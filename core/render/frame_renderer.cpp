@@ -42,34 +42,60 @@ FrameRenderer::FrameRenderer(int width, int height, const Heightfield* terrain, 
 void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dvec3& origin, const SunFrame& frame,
                                const glm::dvec3& sun_world, const AtmosphereModel& model, int x0, int y0, int x1, int y1,
                                FrameImage& image, std::uint64_t& nonfinite) const {
+  // The tile's pixels split into two batches, the sky and the objects (terrain or ground), each
+  // answered by the model in one call (atmosphere_model.h, ViewBatch). Views in the sun frame in
+  // float: the directions are float already, and so is the stored pixel.
+  const glm::vec3 fx(frame.x), fy(frame.y), fz(frame.z);
+  ViewBatch sky, object;
+  int sky_pixel[ViewBatch::kCapacity], object_pixel[ViewBatch::kCapacity];
+  static_assert(kTile * kTile <= ViewBatch::kCapacity, "a tile must fit one batch");
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
       const std::size_t p = static_cast<std::size_t>(y) * width_ + x;
-      const glm::dvec3 d(directions(x, y));
-      const glm::dvec3 view = frame.to_sun_frame(d);
+      const glm::vec3 d = directions(x, y);
+      const float vx = fx.x * d.x + fx.y * d.y + fx.z * d.z, vy = fy.x * d.x + fy.y * d.y + fy.z * d.z,
+                  vz = fz.x * d.x + fz.y * d.y + fz.z * d.z;
       if (kind_[p] == HitKind::kSky) {
-        const Rgb sky = model.sky_radiance(view);
-        if (is_finite(sky)) image.pixels[p] = sky; else image.pixels[p] = Rgb(0.0f), ++nonfinite;
-        continue;
-      }
-      const double t = t_[p];
-      const glm::dvec3 hit = origin + t * d;
-      SurfacePoint s;
-      s.position_world = hit;
-      s.sun_visible = lit_[p] != 0;
-      if (kind_[p] == HitKind::kTerrain) {
-        const glm::dvec2 m = terrain_->map_coordinates(hit);
-        s.normal_world = terrain_->normal_at(m.x, m.y);
-        s.albedo = terrain_->albedo_at(m.x, m.y);
+        sky_pixel[sky.count] = static_cast<int>(p);
+        sky.push(vx, vy, vz, 0.0f);
       } else {
-        s.normal_world = earth::up(hit);
-        s.albedo = ground_albedo_;
+        object_pixel[object.count] = static_cast<int>(p);
+        object.push(vx, vy, vz, t_[p]);
       }
-      const Rgb l0 = lighting_.radiance(s, sun_world);
-      const SegmentLight seg = model.segment(view, t);
-      const Rgb l = l0 * seg.transmittance + seg.inscatter;
-      if (is_finite(l)) image.pixels[p] = l; else image.pixels[p] = Rgb(0.0f), ++nonfinite;
     }
+  }
+  RgbBatch radiance;
+  if (sky.count > 0) {
+    sky.pad();
+    model.sky_radiance_batch(sky, radiance);
+    for (int i = 0; i < sky.count; ++i) {
+      const Rgb l = radiance.at(i);
+      if (is_finite(l)) image.pixels[sky_pixel[i]] = l; else image.pixels[sky_pixel[i]] = Rgb(0.0f), ++nonfinite;
+    }
+  }
+  if (object.count == 0) return;
+  object.pad();
+  RgbBatch transmittance;
+  model.segment_batch(object, transmittance, radiance);
+  for (int i = 0; i < object.count; ++i) {
+    const std::size_t p = static_cast<std::size_t>(object_pixel[i]);
+    const int x = static_cast<int>(p % static_cast<std::size_t>(width_)), y = static_cast<int>(p / static_cast<std::size_t>(width_));
+    const glm::dvec3 d(directions(x, y));
+    const glm::dvec3 hit = origin + static_cast<double>(t_[p]) * d;
+    SurfacePoint s;
+    s.position_world = hit;
+    s.sun_visible = lit_[p] != 0;
+    if (kind_[p] == HitKind::kTerrain) {
+      const glm::dvec2 m = terrain_->map_coordinates(hit);
+      s.normal_world = terrain_->normal_at(m.x, m.y);
+      s.albedo = terrain_->albedo_at(m.x, m.y);
+    } else {
+      s.normal_world = earth::up(hit);
+      s.albedo = ground_albedo_;
+    }
+    const Rgb l0 = lighting_.radiance(s, sun_world);
+    const Rgb l = l0 * transmittance.at(i) + radiance.at(i);
+    if (is_finite(l)) image.pixels[p] = l; else image.pixels[p] = Rgb(0.0f), ++nonfinite;
   }
 }
 

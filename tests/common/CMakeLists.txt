@@ -1,1 +1,2 @@
 # tests of common
+skyrender_add_gtest(common_test SOURCES float4_test.cpp LIBS sr_models)

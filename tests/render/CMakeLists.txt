@@ -1,1 +1,1 @@
-skyrender_add_gtest(render_tests SOURCES camera_flight_test.cpp frame_render_test.cpp lighting_test.cpp LIBS sr_render)
+skyrender_add_gtest(render_tests SOURCES camera_flight_test.cpp frame_render_test.cpp lighting_test.cpp model_batch_test.cpp LIBS sr_render)
