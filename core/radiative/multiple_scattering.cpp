@@ -151,12 +151,13 @@ class OrderSolver {
                   v += zq.w[q] * atm.aerosol_phase(c);
                   continue;
                 }
+                // The sub-samples' azimuth cosines, once per cell rather than once per sub-sample.
+                std::array<double, kSub> cos_sub;
+                for (int b = 0; b < kSub; ++b) cos_sub[b] = std::cos(phi_o - (phi_k + dphi * ((b + 0.5) / kSub - 0.5)));
                 for (int a = 0; a < kSub; ++a) {
                   const double m = lo[q] + (hi[q] - lo[q]) * (a + 0.5) / kSub, sm = std::sqrt(std::max(0.0, 1.0 - m * m));
-                  for (int b = 0; b < kSub; ++b) {
-                    const double ph = phi_k + dphi * ((b + 0.5) / kSub - 0.5);
-                    v += (hi[q] - lo[q]) * dphi / (kSub * kSub) * atm.aerosol_phase(mo * m + so * sm * std::cos(phi_o - ph));
-                  }
+                  for (int b = 0; b < kSub; ++b)
+                    v += (hi[q] - lo[q]) * dphi / (kSub * kSub) * atm.aerosol_phase(mo * m + so * sm * cos_sub[b]);
                 }
               }
               k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k] = static_cast<float>(v);

@@ -279,13 +279,18 @@ RayAnswer RayIntegrator::integrate(double r_in, double mu_in, double mu_s_in, do
   const bool field = src.field && src.field->has_multiple_scattering();
   const float shape = field ? interpolation_shape(nu) : 0.0f;
 
-  // f(t) = T(0, t) J(t) at a node, given the columns from the start and whether the sun is up.
-  auto eval = [&](double t, const OpticalColumns& col, bool lit, FloatSpectrum& transmittance) {
+  // f(t) = T(0, t) J(t) at a node, given the columns from the start and whether the sun is up;
+  // the transmittance T(0, t) goes to *trans_out if asked for. Why optional: single scattering
+  // needs T only through T(0, t) T_sun, one exponential, so the middle nodes of its intervals
+  // (whose T no one reads) skip the other.
+  auto eval = [&](double t, const OpticalColumns& col, bool lit, FloatSpectrum* trans_out) {
     const double rt = std::max(s.radius_at(t), Rg_);
     const double mut = std::clamp((r * mu + t) / rt, -1.0, 1.0);
     const double must = std::clamp((r * mu_s + t * nu) / rt, -1.0, 1.0);
     const FloatSpectrum tau = optical_depth(col);
-    transmittance = exp_neg(tau);
+    FloatSpectrum transmittance;
+    if (field || trans_out) transmittance = exp_neg(tau);
+    if (trans_out) *trans_out = transmittance;
     FloatSpectrum f(0.0f);
     if (src.single_scattering && lit) {
       const double z = rt - Rg_;
@@ -298,13 +303,13 @@ RayAnswer RayIntegrator::integrate(double r_in, double mu_in, double mu_s_in, do
     return f;
   };
 
-  FloatSpectrum trans_a(1.0f), f_a(0.0f), trans_m, trans_b;
+  FloatSpectrum trans_a(1.0f), f_a(0.0f), trans_b;
   bool lit_a = true, have_f_a = false;
   const bool stopped = march(s, [&](double t_a, double t_m, double t_b, const OpticalColumns& col_a,
                                     const OpticalColumns& col_m, const OpticalColumns& col_b, bool lit) {
-    if (!have_f_a || lit != lit_a) f_a = eval(t_a, col_a, lit, trans_a);
-    const FloatSpectrum f_m = eval(t_m, col_m, lit, trans_m);
-    const FloatSpectrum f_b = eval(t_b, col_b, lit, trans_b);
+    if (!have_f_a || lit != lit_a) f_a = eval(t_a, col_a, lit, &trans_a);
+    const FloatSpectrum f_m = eval(t_m, col_m, lit, nullptr);
+    const FloatSpectrum f_b = eval(t_b, col_b, lit, &trans_b);
     // Simpson: (h / 6) (f_a + 4 f_m + f_b).
     const float h6 = static_cast<float>((t_b - t_a) / 6.0);
     for (std::size_t i = 0; i < kSpectrumSamples; ++i) out.inscatter.v[i] += h6 * (f_a.v[i] + 4.0f * f_m.v[i] + f_b.v[i]);

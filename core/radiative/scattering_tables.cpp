@@ -73,9 +73,6 @@ TableSizes TableSizes::scaled(double s) {
   return n;
 }
 
-TableGrid::TableGrid(const TableSizes& sizes, double ground_radius_m, double top_radius_m)
-    : n_(sizes), Rg_(ground_radius_m), Rt_(top_radius_m) {}
-
 // Altitude of the radius nodes: z = h0 ((1 + Z / h0)^x - 1), x uniform in [0, 1], h0 = 100 m:
 // equally spaced in log(1 + z / h0), i.e. 40 m apart at the ground, ~0.4 z higher up. Why so dense
 // at the ground: the radiance of near-horizontal directions changes within metres of it (looking
@@ -84,6 +81,9 @@ TableGrid::TableGrid(const TableSizes& sizes, double ground_radius_m, double top
 // the ground: h0 = 500 m (143 m at the ground) gave 0.2-0.7 % less sky radiance than h0 = 20, 50
 // or 100 m (which agree within 0.05 %), and the Monte Carlo sides with the latter.
 constexpr double kRadiusWarp_m = 100.0;
+
+TableGrid::TableGrid(const TableSizes& sizes, double ground_radius_m, double top_radius_m)
+    : n_(sizes), Rg_(ground_radius_m), Rt_(top_radius_m), log_top_(std::log1p((Rt_ - Rg_) / kRadiusWarp_m)) {}
 
 double TableGrid::r_at(int i) const {
   const double x = static_cast<double>(i) / (n_.r - 1);
@@ -101,7 +101,7 @@ double TableGrid::phi_at(int l) const { return kPi * l / (n_.phi - 1); }
 
 double TableGrid::r_index(double r_m) const {
   const double z = std::clamp(r_m - Rg_, 0.0, Rt_ - Rg_);
-  const double x = std::log1p(z / kRadiusWarp_m) / std::log1p((Rt_ - Rg_) / kRadiusWarp_m);
+  const double x = std::log1p(z / kRadiusWarp_m) / log_top_;
   return clamp_index(x * (n_.r - 1), n_.r);
 }
 double TableGrid::mu_s_index(double mu_s) const {

@@ -78,6 +78,7 @@ class TableGrid {
  private:
   TableSizes n_;
   double Rg_, Rt_;
+  double log_top_;  // log(1 + (R_t - R_g) / h0), the radius warp's top (r_index runs once per density lookup)
 };
 
 struct ScatteringTables {
