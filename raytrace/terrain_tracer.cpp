@@ -2,6 +2,7 @@
 #include "raytrace/terrain_tracer.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
@@ -19,6 +20,31 @@ constexpr int kLanes = RayBatch::kSize;
 static_assert(kLanes == 16, "the batch maps onto Embree's 16-wide packets");
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
+// RayHitPacket is handed to Embree as an RTCRayHit16: the same bytes in the same places.
+static_assert(RTC_MAX_INSTANCE_LEVEL_COUNT == 1, "RayHitPacket holds one instance level");
+static_assert(sizeof(RayHitPacket) == sizeof(RTCRayHit16) && alignof(RayHitPacket) >= 64);
+static_assert(offsetof(RayHitPacket, org_x) == offsetof(RTCRayHit16, ray.org_x));
+static_assert(offsetof(RayHitPacket, org_y) == offsetof(RTCRayHit16, ray.org_y));
+static_assert(offsetof(RayHitPacket, org_z) == offsetof(RTCRayHit16, ray.org_z));
+static_assert(offsetof(RayHitPacket, tnear) == offsetof(RTCRayHit16, ray.tnear));
+static_assert(offsetof(RayHitPacket, dir_x) == offsetof(RTCRayHit16, ray.dir_x));
+static_assert(offsetof(RayHitPacket, dir_y) == offsetof(RTCRayHit16, ray.dir_y));
+static_assert(offsetof(RayHitPacket, dir_z) == offsetof(RTCRayHit16, ray.dir_z));
+static_assert(offsetof(RayHitPacket, time) == offsetof(RTCRayHit16, ray.time));
+static_assert(offsetof(RayHitPacket, tfar) == offsetof(RTCRayHit16, ray.tfar));
+static_assert(offsetof(RayHitPacket, mask) == offsetof(RTCRayHit16, ray.mask));
+static_assert(offsetof(RayHitPacket, id) == offsetof(RTCRayHit16, ray.id));
+static_assert(offsetof(RayHitPacket, flags) == offsetof(RTCRayHit16, ray.flags));
+static_assert(offsetof(RayHitPacket, ng_x) == offsetof(RTCRayHit16, hit.Ng_x));
+static_assert(offsetof(RayHitPacket, ng_y) == offsetof(RTCRayHit16, hit.Ng_y));
+static_assert(offsetof(RayHitPacket, ng_z) == offsetof(RTCRayHit16, hit.Ng_z));
+static_assert(offsetof(RayHitPacket, u) == offsetof(RTCRayHit16, hit.u));
+static_assert(offsetof(RayHitPacket, v) == offsetof(RTCRayHit16, hit.v));
+static_assert(offsetof(RayHitPacket, prim_id) == offsetof(RTCRayHit16, hit.primID));
+static_assert(offsetof(RayHitPacket, geom_id) == offsetof(RTCRayHit16, hit.geomID));
+static_assert(offsetof(RayHitPacket, inst_id) == offsetof(RTCRayHit16, hit.instID));
+static_assert(RayHitPacket::kNoHit == RTC_INVALID_GEOMETRY_ID);
+
 // Embree's valid mask: -1 for the lanes to trace, 0 for the others.
 struct alignas(64) ValidMask {
   int lane[kLanes];
@@ -33,6 +59,14 @@ int lane_count(const RayBatch& rays) {
 ValidMask valid_mask(int count) {
   ValidMask m;
   for (int i = 0; i < kLanes; ++i) m.lane[i] = i < count ? -1 : 0;
+  return m;
+}
+
+constexpr ValidMask kAllLanes = {{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1}};
+
+ValidMask valid_mask_of_bits(std::uint32_t lanes) {
+  ValidMask m;
+  for (int i = 0; i < kLanes; ++i) m.lane[i] = (lanes >> i) & 1u ? -1 : 0;
   return m;
 }
 
@@ -98,7 +132,8 @@ struct BoundingSphere {
   // Whether the ray o + t d (t >= 0, d of any length) misses the sphere: |oc + t d|^2 = R^2 has no
   // root t >= 0 when the origin is outside and the ray moves away from the centre (b >= 0), or
   // when the quadratic a t^2 + 2 b t + c has no real root (b^2 < a c).
-  bool missed_by(const RayBatch& rays, int i) const {
+  template <class Rays>  // RayBatch or RayHitPacket
+  bool missed_by(const Rays& rays, int i) const {
     const glm::dvec3 oc = glm::dvec3(rays.org_x[i], rays.org_y[i], rays.org_z[i]) - centre;
     const glm::dvec3 d(rays.dir_x[i], rays.dir_y[i], rays.dir_z[i]);
     const double a = glm::dot(d, d), b = glm::dot(oc, d), c = glm::dot(oc, oc) - radius_m * radius_m;
@@ -108,6 +143,12 @@ struct BoundingSphere {
     if (!enabled) return false;
     for (int i = 0; i < count; ++i)
       if (!missed_by(rays, i)) return false;
+    return true;
+  }
+  bool missed_by_all(const RayHitPacket& packet, std::uint32_t lanes) const {
+    if (!enabled) return false;
+    for (int i = 0; i < kLanes; ++i)
+      if ((lanes >> i) & 1u && !missed_by(packet, i)) return false;
     return true;
   }
 };
@@ -137,6 +178,19 @@ class EmbreeTerrainTracer final : public TerrainTracer {
       hits.hit[i] = hit;
       hits.t[i] = hit ? packet.ray.tfar[i] : kInf;
     }
+  }
+
+  void intersect_packet(RayHitPacket& packet, std::uint32_t lanes) const override {
+    lanes &= 0xFFFFu;
+    for (int i = 0; i < kLanes; ++i) packet.geom_id[i] = RayHitPacket::kNoHit, packet.inst_id[i] = RayHitPacket::kNoHit;
+    if (lanes == 0 || bounds_.missed_by_all(packet, lanes)) return;
+    ValidMask some;
+    const int* valid = kAllLanes.lane;
+    if (lanes != 0xFFFFu) some = valid_mask_of_bits(lanes), valid = some.lane;
+    RTCIntersectContext context = coherent_context();
+    // The same bytes as an RTCRayHit16 (the static_asserts above); Embree, a separate library,
+    // reads and writes them only through that type.
+    rtcIntersect16(valid, scene_.scene(), &context, reinterpret_cast<RTCRayHit16*>(&packet));
   }
 
   void occluded(const RayBatch& rays, bool* occluded) const override {

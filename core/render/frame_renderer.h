@@ -64,6 +64,18 @@ class FrameRenderer {
  private:
   void cast_tile(const PixelDirections& directions, const glm::dvec3& origin, int x0, int y0, int x1, int y1,
                  const glm::dvec3& sun_world, std::uint64_t& shadow_rays);
+  // The ray cast's view of the observer, once per tile (frame_cast.cpp).
+  struct CastObserver {
+    double r_m = 0.0;       // distance from the Earth's centre
+    glm::dvec3 up{0.0};     // local vertical, and in float for the horizon test
+    glm::vec3 up_f{0.0f};
+    float mu_ground_max = 0.0f;  // rays with mu below this may meet the ground sphere
+  };
+  static void resolve_lane(const RayHitPacket& packet, int lane, const CastObserver& obs, HitKind& kind, float& t_out_m,
+                           double& t_m);
+  void prefetch_tile_buffers(int x0, int y0, int x1, int y1) const;
+  static void resolve_row_of_4(const RayHitPacket& packet, int row, const CastObserver& obs, float* t_m, HitKind* kind,
+                               std::uint8_t* lit, double* t_ground_m);
   void shade_tile(const PixelDirections& directions, const glm::dvec3& origin, const SunFrame& frame, const glm::dvec3& sun_world,
                   const AtmosphereModel& model, int x0, int y0, int x1, int y1, FrameImage& image, std::uint64_t& nonfinite) const;
 
