@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "core/radiative/ray_integrator.h"
@@ -97,7 +98,11 @@ void add_scaled(ScatteringTables& to, const ScatteringTables& from, const FloatS
     add(to.moments[i].zz, from.moments[i].zz);
     add(to.moments[i].xz, from.moments[i].xz);
   }
-  for (std::size_t i = 0; i < from.aerosol.size(); ++i) add(to.aerosol[i], from.aerosol[i]);
+  // The aerosol table (38 MB at the default sizes) in parallel blocks: between two orders this is
+  // the one pass over it that would otherwise run on one core. Element-wise, so the same bits.
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, from.aerosol.size(), 4096), [&](const tbb::blocked_range<std::size_t>& b) {
+    for (std::size_t i = b.begin(); i < b.end(); ++i) add(to.aerosol[i], from.aerosol[i]);
+  });
   for (std::size_t i = 0; i < from.sky_irradiance.size(); ++i) add(to.sky_irradiance[i], from.sky_irradiance[i]);
 }
 
