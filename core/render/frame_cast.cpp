@@ -64,13 +64,13 @@ void FrameRenderer::resolve_lane(const RayHitPacket& packet, int lane, const Cas
 
 #if defined(__SSE2__)
 // resolve_lane for the four lanes of row `row` at once, stored straight into the frame buffers
-// (t_m, kind, lit: the row's first pixel): the same operations in the same order, in float where resolve_lane
-// is in float and in double where it is in double (SSE2 rounds each like the scalar unit, and
-// there is no FMA in the baseline x86-64 build), so the bits are resolve_lane's (tested). The
-// branches of the scalar loop (terrain or not, below the horizon or not, ground nearer or not)
-// were mispredicted along every silhouette; here they are masks, and the double-precision
-// ground sphere runs only for rows with a lane below the horizon. t_ground_m gets the lanes'
-// double distances to the ground (for the occlusion rays) when that ran.
+// (t_m, kind, lit: the row's first pixel): the same operations in the same order, in float where
+// resolve_lane is in float and in double where it is in double (SSE2 rounds each like the scalar
+// unit, and there is no FMA in the baseline x86-64 build), so the bits are resolve_lane's
+// (tested). The branches of the scalar loop (terrain or not, below the horizon or not, ground
+// nearer or not) were mispredicted along every silhouette; here they are masks, and the
+// double-precision ground sphere runs only for rows with a lane that may meet it. t_ground_m
+// gets the lanes' double distances to the ground (for the occlusion rays) when that ran.
 void FrameRenderer::resolve_row_of_4(const RayHitPacket& packet, int row, const CastObserver& obs, float* t_m, HitKind* kind_out,
                                      std::uint8_t* lit_out, double* t_ground_m) {
   const int i = 4 * row;
@@ -85,7 +85,16 @@ void FrameRenderer::resolve_row_of_4(const RayHitPacket& packet, int row, const 
   // kind: 1 (terrain) where hit, then 2 (ground) where the ground is nearer; t: tfar or 0.
   __m128i kind = _mm_and_si128(_mm_castps_si128(hit), _mm_set1_epi32(1));
   __m128 t_out = _mm_and_ps(hit, tfar);
-  if (_mm_movemask_ps(below) != 0) {
+  // A terrain hit nearer than the ground sphere can ever be needs no root: the sphere lies below
+  // the plane tangent to it under the observer, which a ray of cosine mu < 0 reaches at
+  // h / -mu, so t_ground >= h / -mu. The test is in float with slack both ways (obs): mu_f is
+  // within kMuSlack of the double mu, and the bound has 0.1 % + 1 mm to spare, so a lane it
+  // drops is one whose double test would have kept the terrain. Most rows below the horizon
+  // are terrain close enough for it (the demo's foreground).
+  const __m128 terrain_nearer = _mm_and_ps(
+      hit, _mm_cmplt_ps(_mm_mul_ps(tfar, _mm_sub_ps(_mm_set1_ps(CastObserver::kMuSlack), mu_f)), _mm_set1_ps(obs.ground_bound_m)));
+  const __m128 candidates = _mm_andnot_ps(terrain_nearer, below);
+  if (_mm_movemask_ps(candidates) != 0) {
     const __m128 t_terrain = _mm_or_ps(t_out, _mm_andnot_ps(hit, _mm_set1_ps(kInf)));  // +inf where no hit
     __m128d ground_half[2];
     __m128 t_ground_f[2];
@@ -109,7 +118,7 @@ void FrameRenderer::resolve_row_of_4(const RayHitPacket& packet, int row, const 
     }
     // The two 64-bit masks to four 32-bit ones (each half of a 64-bit mask is all ones or zeros).
     const __m128 ground = _mm_and_ps(
-        below, _mm_shuffle_ps(_mm_castpd_ps(ground_half[0]), _mm_castpd_ps(ground_half[1]), _MM_SHUFFLE(2, 0, 2, 0)));
+        candidates, _mm_shuffle_ps(_mm_castpd_ps(ground_half[0]), _mm_castpd_ps(ground_half[1]), _MM_SHUFFLE(2, 0, 2, 0)));
     const __m128 t_ground4 = _mm_movelh_ps(t_ground_f[0], t_ground_f[1]);
     kind = _mm_or_si128(_mm_andnot_si128(_mm_castps_si128(ground), kind), _mm_and_si128(_mm_castps_si128(ground), _mm_set1_epi32(2)));
     t_out = _mm_or_ps(_mm_andnot_ps(ground, t_out), _mm_and_ps(ground, t_ground4));
@@ -145,6 +154,7 @@ void FrameRenderer::cast_tile(const PixelDirections& directions, const glm::dvec
   obs.up = (origin - earth::centre()) / obs.r_m;
   obs.up_f = glm::vec3(obs.up);
   obs.mu_ground_max = static_cast<float>(earth::mu_horizon(obs.r_m)) + 1e-5f;
+  obs.ground_bound_m = static_cast<float>(0.999 * (obs.r_m - earth::kGroundRadius_m) - 1e-3);
   const float ox = static_cast<float>(origin.x), oy = static_cast<float>(origin.y), oz = static_cast<float>(origin.z);
   const bool trace_shadows = shadows_ && tracer_;
   // One packet for the tile: the origins and tnear do not change from one block to the next, and

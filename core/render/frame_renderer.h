@@ -70,6 +70,10 @@ class FrameRenderer {
     glm::dvec3 up{0.0};     // local vertical, and in float for the horizon test
     glm::vec3 up_f{0.0f};
     float mu_ground_max = 0.0f;  // rays with mu below this may meet the ground sphere
+    // A terrain hit at t with t (kMuSlack - mu_f) < ground_bound_m is nearer than the ground
+    // sphere: 0.999 h - 1 mm, h the altitude; kMuSlack bounds |mu_f - mu| (~3e-7) with room.
+    float ground_bound_m = 0.0f;
+    static constexpr float kMuSlack = 1e-6f;
   };
   static void resolve_lane(const RayHitPacket& packet, int lane, const CastObserver& obs, HitKind& kind, float& t_out_m,
                            double& t_m);

@@ -182,6 +182,22 @@ TEST(FrameCast, HighViewWithCulledPacketsMatchesTheReference) {
   EXPECT_GT(n.sky, 200);
 }
 
+TEST(FrameCast, ObserverJustAboveTheGroundSphereMatchesTheReference) {
+  const Heightfield terrain = small_terrain();
+  const auto tracer = TerrainTracer::create(terrain);
+  // Off the patch (it ends at y = -20 km), metres or centimetres above the ground sphere, looking
+  // at the patch: the ground's distance bound h / -mu that lets the pass skip the root for near
+  // terrain is tiny here, and the root itself is the cancelling -r mu - sqrt(disc).
+  for (const double h : {2.0, 0.05}) {
+    SCOPED_TRACE(testing::Message() << "altitude " << h << " m");
+    const FrameSetup setup = setup_at(earth::map_to_world(0.0, -25e3, h), 0.0, horizon_pitch_deg(h), 2.0);
+    const Counts n = expect_same_as_reference(&terrain, tracer.get(), setup, 96, 54);
+    EXPECT_GT(n.terrain, 100);
+    EXPECT_GT(n.ground, 100);
+    EXPECT_GT(n.sky, 100);
+  }
+}
+
 TEST(FrameCast, SkyOnlySceneMatchesTheReference) {
   const FrameSetup setup = setup_at(glm::dvec3(0.0, 0.0, 3000.0), 0.0, -5.0, 30.0);
   const Counts n = expect_same_as_reference(nullptr, nullptr, setup, 98, 54);
