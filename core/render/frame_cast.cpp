@@ -24,7 +24,10 @@ namespace skyrender {
 namespace {
 
 constexpr int kTile = 16;
-constexpr int kPacket = 4;  // 4x4 rays per TerrainTracer packet, lane 4 * row + column
+// 4x4 rays per TerrainTracer packet, lane nx * row + column for a block nx pixels wide: the used
+// lanes come first, as they did in the RayBatch this packet replaced (4 * row + column for every
+// full block, and the same lanes as before in the partial blocks at the frame's edges).
+constexpr int kPacket = 4;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 // A prefetch the optimiser keeps: GCC finds a function made only of __builtin_prefetch calls
@@ -169,9 +172,9 @@ void FrameRenderer::cast_tile(const PixelDirections& directions, const glm::dvec
   for (int by = y0; by < y1; by += kPacket) {
     for (int bx = x0; bx < x1; bx += kPacket) {
       const int nx = std::min(kPacket, x1 - bx), ny = std::min(kPacket, y1 - by);
-      std::uint32_t lanes = 0;
+      const std::uint32_t lanes = (1u << (nx * ny)) - 1u;
       for (int r = 0; r < ny; ++r) {
-        const int i0 = kPacket * r;
+        const int i0 = nx * r;
         if (nx == kPacket) {
           directions.row_of_4(bx, by + r, packet.dir_x + i0, packet.dir_y + i0, packet.dir_z + i0);
         } else {
@@ -180,7 +183,6 @@ void FrameRenderer::cast_tile(const PixelDirections& directions, const glm::dvec
             packet.dir_x[i0 + k] = d.x, packet.dir_y[i0 + k] = d.y, packet.dir_z[i0 + k] = d.z;
           }
         }
-        lanes |= ((1u << nx) - 1u) << i0;
       }
       for (int i = 0; i < RayHitPacket::kSize; ++i) packet.tfar[i] = kInf;
       if (tracer_) {
@@ -198,7 +200,7 @@ void FrameRenderer::cast_tile(const PixelDirections& directions, const glm::dvec
         }
 #endif
         for (int k = 0; k < nx; ++k) {
-          const int i = kPacket * r + k;
+          const int i = nx * r + k;
           HitKind kind;
           float t_out;
           double t;
@@ -216,7 +218,7 @@ void FrameRenderer::cast_tile(const PixelDirections& directions, const glm::dvec
       int shadow_pixel[RayBatch::kSize];
       for (int r = 0; r < ny; ++r) {
         for (int k = 0; k < nx; ++k) {
-          const int i = kPacket * r + k;
+          const int i = nx * r + k;
           const std::size_t p = static_cast<std::size_t>(by + r) * width_ + bx + k;
           if (kind_[p] == HitKind::kSky) continue;
           // The distance in double: Embree's float for the terrain, the double root for the ground.
