@@ -364,6 +364,61 @@ TEST_P(TerrainTracerKinds, PartialBatchesTraceOnlyTheirLanes) {
   for (int i = 0; i < 16; ++i) EXPECT_FALSE(some.hit[i]);
 }
 
+// The same batch as a RayHitPacket: the hits the renderer's ray-cast pass reads in place.
+RayHitPacket packet_of(const RayBatch& b) {
+  RayHitPacket p;
+  for (int i = 0; i < RayHitPacket::kSize; ++i) {
+    const bool used = i < b.count;
+    p.org_x[i] = used ? b.org_x[i] : 0.0f, p.org_y[i] = used ? b.org_y[i] : 0.0f, p.org_z[i] = used ? b.org_z[i] : 0.0f;
+    p.dir_x[i] = used ? b.dir_x[i] : 0.0f, p.dir_y[i] = used ? b.dir_y[i] : 0.0f, p.dir_z[i] = used ? b.dir_z[i] : 1.0f;
+    p.tnear[i] = used ? b.tnear[i] : 0.0f, p.tfar[i] = used ? b.tfar[i] : 0.0f;
+  }
+  return p;
+}
+
+TEST_P(TerrainTracerKinds, PacketsInPlaceGiveTheBatchHitsBitForBit) {
+  const Heightfield& hf = terrain();
+  const auto tracer = TerrainTracer::create(hf, GetParam());
+  // Rays from 4.5 km (inside the terrain's bounding sphere) and from 40 km looking up (every
+  // packet misses the sphere and skips Embree), hits and misses mixed.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> xy(-18e3, 18e3), elev(-60.0, 10.0), azim(0.0, 360.0);
+  std::vector<Ray> rays;
+  for (int k = 0; k < 512; ++k) {
+    const glm::dvec3 org = hf.world_position(xy(rng), xy(rng), k < 384 ? 4500.0 : 40e3);
+    rays.push_back({org, direction(org, k < 384 ? elev(rng) : 5.0 + 0.1 * (k % 16), azim(rng))});
+  }
+  int hits = 0;
+  for (std::size_t first = 0; first < rays.size(); first += RayBatch::kSize) {
+    for (const int count : {16, 11, 1}) {
+      RayBatch b = make_batch(rays, first);
+      b.count = count;
+      HitBatch h;
+      tracer->intersect(b, h);
+      RayHitPacket p = packet_of(b);
+      p.geom_id[0] = 7;  // stale output from an earlier call must not survive
+      tracer->intersect_packet(p, (1u << count) - 1u);
+      for (int i = 0; i < RayHitPacket::kSize; ++i) {
+        ASSERT_EQ(p.hit(i), h.hit[i]) << "ray " << first + i << " of " << count;
+        if (!h.hit[i]) continue;
+        std::uint32_t a, c;
+        std::memcpy(&a, &p.tfar[i], 4), std::memcpy(&c, &h.t[i], 4);
+        EXPECT_EQ(a, c) << "ray " << first + i;
+        hits += count == 16;
+      }
+    }
+  }
+  EXPECT_GT(hits, 150);
+  EXPECT_LT(hits, 384);
+  // An empty mask traces nothing: every lane comes back a miss with its tfar untouched.
+  RayHitPacket p = packet_of(make_batch(rays, 0));
+  tracer->intersect_packet(p, 0u);
+  for (int i = 0; i < RayHitPacket::kSize; ++i) {
+    EXPECT_FALSE(p.hit(i));
+    EXPECT_EQ(p.tfar[i], std::numeric_limits<float>::infinity());
+  }
+}
+
 TEST_P(TerrainTracerKinds, StatsCountPrimitivesAndMemory) {
   const Heightfield& hf = terrain();
   const auto tracer = TerrainTracer::create(hf, GetParam());
