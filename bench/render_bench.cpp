@@ -2,7 +2,10 @@
 //   BM_RawEmbree16/threads      rtcIntersect16 COHERENT on the renderer's primary rays (4x4 packets)
 //   BM_RaycastPass/threads      the renderer's ray-cast pass (ray generation, packets, the ground
 //                               sphere), shadows off: the same rays, so the ratio of the two rates
-//                               is the renderer's share of Embree's limit
+//                               is the renderer's share of Embree's limit (compare the CPU
+//                               column of /1). Both report cpu_all_ms, the process's CPU per
+//                               frame over all threads: /2 against /1 shows whether the second
+//                               thread adds work even when the machine has no free core
 //   BM_Frame/model              ray cast + shade of a whole frame with each model (shadows on),
 //                               counters raycast_ms and shade_ms; ratio to `none` from one run
 //   BM_WriteExr, BM_WritePng    the writers (PNG includes the OCIO encode)
@@ -12,6 +15,8 @@
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+
+#include <sys/resource.h>
 
 #include <cstring>
 #include <filesystem>
@@ -83,12 +88,23 @@ void report(benchmark::State& state, double rays) {
   state.counters["Mrays/s"] = benchmark::Counter(rays * 1e-6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// CPU time of the whole process (every thread), ms: the benchmark's CPU column is the main
+// thread's only. On the shared machine the second core is rarely free, so /2 against /1 in wall
+// time says little; the CPU of all threads per frame says whether the work itself grew with the
+// second thread (contention, imbalance spinning), which is what the scaling target depends on.
+double process_cpu_ms() {
+  rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return (u.ru_utime.tv_sec + u.ru_stime.tv_sec) * 1e3 + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-3;
+}
+
 void BM_RawEmbree16(benchmark::State& state) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   Fixture& f = fixture();
   const RTCScene scene = f.raw->scene();
   alignas(64) int valid[16];
   for (int& v : valid) v = -1;
+  const double cpu0_ms = process_cpu_ms();
   for (auto _ : state) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, f.packets.size(), 64), [&](const tbb::blocked_range<std::size_t>& r) {
       RTCIntersectContext context;
@@ -114,6 +130,7 @@ void BM_RawEmbree16(benchmark::State& state) {
       }
     });
   }
+  state.counters["cpu_all_ms"] = (process_cpu_ms() - cpu0_ms) / double(state.iterations());
   report(state, double(Fixture::kWidth) * Fixture::kHeight);
 }
 
@@ -122,11 +139,13 @@ void BM_RaycastPass(benchmark::State& state) {
   Fixture& f = fixture();
   sr::FrameRenderer renderer(Fixture::kWidth, Fixture::kHeight, &f.terrain, f.tracer.get(), *f.lighting, false, sr::Rgb(0.1f));
   double raycast_ms = 0;
+  const double cpu0_ms = process_cpu_ms();
   for (auto _ : state) {
     const sr::FrameTimes t = renderer.cast(f.setup);
     raycast_ms = t.raycast_ms;
     state.SetIterationTime(t.raycast_ms / 1000.0);
   }
+  state.counters["cpu_all_ms"] = (process_cpu_ms() - cpu0_ms) / double(state.iterations());
   state.counters["raycast_ms"] = raycast_ms;
   report(state, double(Fixture::kWidth) * Fixture::kHeight);
 }
