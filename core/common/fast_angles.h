@@ -5,6 +5,8 @@
 //   atan on [0, 1]: odd minimax polynomial of degree 11, |error| <= 1e-5 rad; atan2 by octant.
 #include <cmath>
 
+#include "core/common/float4.h"
+
 namespace skyrender {
 
 inline double fast_acos(double x) {
@@ -28,6 +30,34 @@ inline double fast_abs_atan2(double y, double x) {
   if (ay > ax) t = 1.57079632679489661923 - t;
   if (x < 0.0) t = 3.14159265358979323846 - t;
   return t;
+}
+
+// The same two on four lanes in float (the renderer's batch path): float's 6e-8 relative rounding
+// adds ~1e-7 rad to the polynomials' own error, against texels 1.4 deg = 0.024 rad wide.
+inline Float4 fast_acos(Float4 x) {
+  const Float4 a = min(abs(x), Float4(1.0f));
+  const Float4 p =
+      Float4(1.5707963050f) +
+      a * (Float4(-0.2145988016f) +
+           a * (Float4(0.0889789874f) +
+                a * (Float4(-0.0501743046f) +
+                     a * (Float4(0.0308918810f) + a * (Float4(-0.0170881256f) + a * (Float4(0.0066700901f) + a * Float4(-0.0012624911f)))))));
+  const Float4 r = sqrt(Float4(1.0f) - a) * p;
+  return select(x < Float4(0.0f), Float4(3.14159265f) - r, r);
+}
+
+inline Float4 fast_abs_atan2(Float4 y, Float4 x) {
+  const Float4 ay = abs(y), ax = abs(x);
+  const Float4 y_larger = ay > ax;
+  const Float4 hi = select(y_larger, ay, ax), lo = select(y_larger, ax, ay);
+  const Float4 nonzero = hi > Float4(0.0f);
+  const Float4 r = lo / select(nonzero, hi, Float4(1.0f)), r2 = r * r;
+  Float4 t = r * (Float4(0.99997726f) +
+                  r2 * (Float4(-0.33262347f) +
+                        r2 * (Float4(0.19354346f) + r2 * (Float4(-0.11643287f) + r2 * (Float4(0.05265332f) + r2 * Float4(-0.01172120f))))));
+  t = select(y_larger, Float4(1.57079633f) - t, t);
+  t = select(x < Float4(0.0f), Float4(3.14159265f) - t, t);
+  return select(nonzero, t, Float4(0.0f));
 }
 
 }  // namespace skyrender

@@ -14,6 +14,7 @@
 #include <emmintrin.h>
 #else
 #include <cmath>
+#include <utility>
 #endif
 
 namespace skyrender {
@@ -47,6 +48,8 @@ inline Float4 operator>(Float4 a, Float4 b) { return Float4(_mm_cmpgt_ps(a.v, b.
 inline Float4 operator>=(Float4 a, Float4 b) { return Float4(_mm_cmpge_ps(a.v, b.v)); }
 inline Float4 operator&(Float4 a, Float4 b) { return Float4(_mm_and_ps(a.v, b.v)); }
 inline Float4 operator|(Float4 a, Float4 b) { return Float4(_mm_or_ps(a.v, b.v)); }
+// The complement of a mask (!(a > b) is true where a <= b or either is NaN).
+inline Float4 operator!(Float4 m) { return Float4(_mm_xor_ps(m.v, _mm_castsi128_ps(_mm_set1_epi32(-1)))); }
 // min/max return b where a is NaN (SSE's rule): max(x, 0) maps a NaN x to 0.
 inline Float4 min(Float4 a, Float4 b) { return Float4(_mm_min_ps(a.v, b.v)); }
 inline Float4 max(Float4 a, Float4 b) { return Float4(_mm_max_ps(a.v, b.v)); }
@@ -57,6 +60,10 @@ inline Float4 select(Float4 mask, Float4 a, Float4 b) {
 }
 inline bool any(Float4 mask) { return _mm_movemask_ps(mask.v) != 0; }
 inline bool all(Float4 mask) { return _mm_movemask_ps(mask.v) == 0xF; }
+// Toward zero to an integer, for |a| < 2^31.
+inline Float4 truncate(Float4 a) { return Float4(_mm_cvtepi32_ps(_mm_cvttps_epi32(a.v))); }
+// Rows to columns: afterwards a holds the first lanes of the four inputs, b the second, ...
+inline void transpose(Float4& a, Float4& b, Float4& c, Float4& d) { _MM_TRANSPOSE4_PS(a.v, b.v, c.v, d.v); }
 // 2^n for integer-valued n in [-126, 127], by the exponent bits.
 inline Float4 exp2_of_integer(Float4 n) {
   const __m128i e = _mm_slli_epi32(_mm_add_epi32(_mm_cvttps_epi32(n.v), _mm_set1_epi32(127)), 23);
@@ -98,6 +105,11 @@ inline Float4 operator&(Float4 a, Float4 b) {
 inline Float4 operator|(Float4 a, Float4 b) {
   return float4_detail::map(a, b, [](float x, float y) { return std::bit_cast<float>(float4_detail::bits(x) | float4_detail::bits(y)); });
 }
+inline Float4 operator!(Float4 m) {
+  Float4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = std::bit_cast<float>(~float4_detail::bits(m.v[i]));
+  return r;
+}
 inline Float4 min(Float4 a, Float4 b) { return float4_detail::map(a, b, [](float x, float y) { return x < y ? x : y; }); }
 inline Float4 max(Float4 a, Float4 b) { return float4_detail::map(a, b, [](float x, float y) { return x > y ? x : y; }); }
 inline Float4 sqrt(Float4 a) { Float4 r; for (int i = 0; i < 4; ++i) r.v[i] = std::sqrt(a.v[i]); return r; }
@@ -109,6 +121,16 @@ inline Float4 select(Float4 m, Float4 a, Float4 b) {
 }
 inline bool any(Float4 m) { for (float x : m.v) if (float4_detail::bits(x)) return true; return false; }
 inline bool all(Float4 m) { for (float x : m.v) if (!float4_detail::bits(x)) return false; return true; }
+inline Float4 truncate(Float4 a) {
+  Float4 r;
+  for (int i = 0; i < 4; ++i) r.v[i] = static_cast<float>(static_cast<std::int32_t>(a.v[i]));
+  return r;
+}
+inline void transpose(Float4& a, Float4& b, Float4& c, Float4& d) {
+  Float4* m[4] = {&a, &b, &c, &d};
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) std::swap(m[i]->v[j], m[j]->v[i]);
+}
 inline Float4 exp2_of_integer(Float4 n) {
   Float4 r;
   for (int i = 0; i < 4; ++i) r.v[i] = std::bit_cast<float>(static_cast<std::uint32_t>(static_cast<std::int32_t>(n.v[i]) + 127) << 23);

@@ -30,6 +30,16 @@ inline float mean_of_exp_over_f(float u) {
   return (1.0f - fast_exp(-u)) / u;
 }
 
+// The same on four lanes, lane for lane the same operations (both branches, then a select).
+inline Float4 mean_of_exp_over_f(Float4 u) {
+  const Float4 series =
+      Float4(1.0f) + u * (Float4(-0.5f) + u * (Float4(1.0f / 6.0f) + u * (Float4(-1.0f / 24.0f) + u * Float4(1.0f / 120.0f))));
+  const Float4 small = abs(u) < Float4(0.1f);
+  if (all(small)) return series;  // the common case of a near object: no exp, no division
+  const Float4 direct = (Float4(1.0f) - fast_exp(-u)) / select(small, Float4(1.0f), u);
+  return select(small, series, direct);
+}
+
 // <rho> = exp(-z1/H) * (1 - exp(-(z2 - z1)/H)) / ((z2 - z1)/H), dimensionless.
 inline double mean_exponential_density(double z1_m, double z2_m, double scale_height_m) {
   return std::exp(-z1_m / scale_height_m) * mean_of_exp_over((z2_m - z1_m) / scale_height_m);

@@ -45,6 +45,8 @@ class ThesisModel final : public AtmosphereModel {
   bool prepare(const SkyConditions& c) override;
   Rgb sky_radiance(const glm::dvec3& view_sun_frame) const override;
   SegmentLight segment(const glm::dvec3& view_sun_frame, double length_m) const override;
+  void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override;
+  void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override;
 
   const ThesisLut& lut() const { return lut_; }
   const SkyTexture& texture() const { return texture_; }
