@@ -29,6 +29,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -118,6 +120,18 @@ class NielsenModel final : public AtmosphereModel {
       sun_rgb_[i] = sun_up_here ? k[i] * e0[i] * here : 0.0;
       ground_rgb_[i] = sun_up_at_ground ? params_.ground_albedo / kPi * k[i] * e0[i] * ground * mu_s : 0.0;
     }
+    // The batch path's constants in float, formed in double once per frame.
+    for (std::size_t i = 0; i < kRgbChannels; ++i) {
+      beta_R_f_[i] = static_cast<float>(beta_R_per_m_[i]);
+      beta_M_f_[i] = static_cast<float>(beta_M_per_m_[i]);
+      rayleigh_weight_[i] = static_cast<float>(beta_R_per_m_[i] / (beta_R_per_m_[i] + beta_M_per_m_[i]) * sun_rgb_[i]);
+      mie_weight_[i] = static_cast<float>(beta_M_per_m_[i] / (beta_R_per_m_[i] + beta_M_per_m_[i]) * sun_rgb_[i]);
+    }
+    for (int i = 0; i < kTableNodes; ++i) {
+      sky_table_f_[i][0] = static_cast<float>(sky_table_[i].rayleigh_m), sky_table_f_[i][1] = static_cast<float>(sky_table_[i].mie_m);
+      ground_table_f_[i][0] = static_cast<float>(ground_table_[i].rayleigh_m);
+      ground_table_f_[i][1] = static_cast<float>(ground_table_[i].mie_m);
+    }
     return true;
   }
 
@@ -129,6 +143,48 @@ class NielsenModel final : public AtmosphereModel {
     }
     const double x = std::sqrt((mu_horizon_ - mu) / (mu_horizon_ + 1.0));
     return light(view, interpolate(ground_table_, x), /*ground=*/true);
+  }
+
+  void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
+    const Float4 one(1.0f), mu_h(static_cast<float>(mu_horizon_));
+    for (int i = 0; i < views.padded_count(); i += 4) {
+      const Float4 mu = max(min(Float4::load(views.z + i), one), Float4(-1.0f));
+      const Float4 above = mu >= mu_h;
+      // The table coordinate of sky_radiance(), then each lane's two nodes.
+      const Float4 x = sqrt(max(select(above, (mu - mu_h) / (one - mu_h), (mu_h - mu) / (mu_h + one)), Float4(0.0f)));
+      const Float4 f = min(x, one) * Float4(kTableNodes - 1.0f);
+      alignas(16) float fs[4], sR[4], sM[4], up[4];
+      f.store(fs);
+      above.store(up);
+      for (int k = 0; k < 4; ++k) {
+        const auto& t = std::bit_cast<std::uint32_t>(up[k]) ? sky_table_f_ : ground_table_f_;
+        const int j = std::min(kTableNodes - 2, static_cast<int>(fs[k]));
+        const float w = fs[k] - static_cast<float>(j);
+        sR[k] = t[j][0] + w * (t[j + 1][0] - t[j][0]);
+        sM[k] = t[j][1] + w * (t[j + 1][1] - t[j][1]);
+      }
+      Float4 fex[3], lin[3];
+      scatter(Float4::load(views.x + i), Float4::load(views.z + i), {Float4::load(sR), Float4::load(sM)}, fex, lin);
+      float* out[3] = {radiance.r + i, radiance.g + i, radiance.b + i};
+      for (std::size_t c = 0; c < kRgbChannels; ++c)
+        (select(above, Float4(0.0f), Float4(static_cast<float>(ground_rgb_[c])) * fex[c]) + lin[c]).store(out[c]);
+    }
+  }
+
+  void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
+    for (int i = 0; i < views.padded_count(); i += 4) {
+      const Float4 mu = max(min(Float4::load(views.z + i), Float4(1.0f)), Float4(-1.0f));
+      const Float4 d = min(max(Float4::load(views.length_m + i), Float4(0.0f)), Float4(static_cast<float>(kLongestPath_m)));
+      const OpticalLengths4 s = spherical_optical_lengths(
+          static_cast<float>(params_.ground_radius_m), static_cast<float>(r0_m_), mu, d,
+          static_cast<float>(params_.rayleigh_scale_height_m), static_cast<float>(params_.aerosol_scale_height_m),
+          static_cast<float>(kSegmentPiece_m), kSegmentMaxPieces, static_cast<float>(density_R_at_observer_),
+          static_cast<float>(density_M_at_observer_));
+      Float4 fex[3], lin[3];
+      scatter(Float4::load(views.x + i), Float4::load(views.z + i), s, fex, lin);
+      fex[0].store(transmittance.r + i), fex[1].store(transmittance.g + i), fex[2].store(transmittance.b + i);
+      lin[0].store(inscatter.r + i), lin[1].store(inscatter.g + i), lin[2].store(inscatter.b + i);
+    }
   }
 
   SegmentLight segment(const glm::dvec3& view, double length_m) const override {
@@ -180,6 +236,18 @@ class NielsenModel final : public AtmosphereModel {
     return SegmentLight{Rgb{fex[0], fex[1], fex[2]}, Rgb{lin[0], lin[1], lin[2]}};
   }
 
+  // scatter() on four lanes in float.
+  void scatter(Float4 view_x, Float4 view_z, const OpticalLengths4& s, Float4 (&fex)[3], Float4 (&lin)[3]) const {
+    const Float4 cos_t = view_x * Float4(static_cast<float>(sun_dir_.x)) + view_z * Float4(static_cast<float>(sun_dir_.z));
+    const Float4 pR = Float4(static_cast<float>(3.0 / (14.0 * kPi))) * (Float4(1.0f) + Float4(0.5f) * cos_t * cos_t);
+    const Float4 pM = henyey_greenstein_phase_per_sr(cos_t, static_cast<float>(params_.aerosol_g));
+    for (std::size_t c = 0; c < kRgbChannels; ++c) {
+      const ExtinctionF4 e = fast_beer_lambert(Float4(beta_R_f_[c]) * s.rayleigh_m + Float4(beta_M_f_[c]) * s.mie_m);
+      fex[c] = e.transmittance;
+      lin[c] = (Float4(rayleigh_weight_[c]) * pR + Float4(mie_weight_[c]) * pM) * e.scattered;
+    }
+  }
+
   Rgb light(const glm::dvec3& view, const OpticalLengths& s, bool ground) const {
     const SegmentLight seg = scatter(view, s);
     if (!ground) return seg.inscatter;
@@ -194,6 +262,10 @@ class NielsenModel final : public AtmosphereModel {
   glm::dvec3 sun_dir_{0.0, 0.0, 1.0};
   ChannelValues beta_R_per_m_{}, beta_M_per_m_{}, sun_rgb_{}, ground_rgb_{};
   std::array<OpticalLengths, kTableNodes> sky_table_{}, ground_table_{};
+  // The batch path's per-frame constants (prepare).
+  float beta_R_f_[kRgbChannels]{}, beta_M_f_[kRgbChannels]{};
+  float rayleigh_weight_[kRgbChannels]{}, mie_weight_[kRgbChannels]{};  // beta_x / (beta_R + beta_M) * E_sun
+  float sky_table_f_[kTableNodes][2]{}, ground_table_f_[kTableNodes][2]{};  // s_R, s_M
 };
 
 }  // namespace

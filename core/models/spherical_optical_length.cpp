@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/earth.h"
+#include "core/common/fast_exp.h"
 
 namespace skyrender {
 namespace {
@@ -46,6 +47,55 @@ OpticalLengths spherical_optical_lengths(const SphericalRay& ray, double length_
     z_a = z_b;
     eR_a = eR_b;
     eM_a = eM_b;
+  }
+  return out;
+}
+
+namespace {
+
+// (1 - e^-a) / a and e^-a on four lanes: the series 1 - a/2 + a^2/6 - a^3/24 + a^4/120 - a^5/720
+// for |a| < 0.1 (truncation < a^6/5040 = 2e-10), else the quotient (cancellation < 1e-6 relative).
+inline Float4 mean_of_exp(Float4 a, Float4 exp_minus_a) {
+  const Float4 small = abs(a) < Float4(0.1f);
+  const Float4 series =
+      Float4(1.0f) +
+      a * (Float4(-0.5f) + a * (Float4(1.0f / 6.0f) + a * (Float4(-1.0f / 24.0f) + a * (Float4(1.0f / 120.0f) + a * Float4(-1.0f / 720.0f)))));
+  return select(small, series, (Float4(1.0f) - exp_minus_a) / select(small, Float4(1.0f), a));
+}
+
+// ceil(x) for 0 <= x < 2^31 (SSE2 has no rounding instruction).
+inline Float4 ceil_non_negative(Float4 x) {
+  const Float4 t = truncate(x);
+  return t + select(t < x, Float4(1.0f), Float4(0.0f));
+}
+
+}  // namespace
+
+OpticalLengths4 spherical_optical_lengths(float ground_radius_m, float r0_m, Float4 mu, Float4 length_m, float H_R_m, float H_M_m,
+                                          float max_piece_m, int max_pieces, float origin_density_R, float origin_density_M) {
+  const Float4 zero(0.0f);
+  const Float4 d = max(length_m, zero);
+  const Float4 n = min(max(ceil_non_negative(min(d / Float4(max_piece_m), Float4(1e6f))), Float4(1.0f)),
+                       Float4(static_cast<float>(std::max(1, max_pieces))));
+  const Float4 L = d / n;
+  const Float4 r0(r0_m), r0_sq(r0_m * r0_m), two_r0_mu = Float4(2.0f * r0_m) * mu;
+  const Float4 inv_H_R(1.0f / H_R_m), inv_H_M(1.0f / H_M_m);
+  const float z0 = std::max(0.0f, r0_m - ground_radius_m);
+  Float4 z_a(z0), eR_a(origin_density_R), eM_a(origin_density_M);
+  OpticalLengths4 out{zero, zero};
+  const int pieces = static_cast<int>(std::max({n.lane(0), n.lane(1), n.lane(2), n.lane(3)}));
+  for (int i = 1; i <= pieces; ++i) {
+    const Float4 active = Float4(static_cast<float>(i)) <= n;
+    const Float4 x = L * Float4(static_cast<float>(i));
+    const Float4 q = x * (x + two_r0_mu);
+    const Float4 z_b = max(zero, Float4(z0) + q / (sqrt(max(zero, q + r0_sq)) + r0));
+    const Float4 aR = (z_b - z_a) * inv_H_R, aM = (z_b - z_a) * inv_H_M;
+    const Float4 xR = fast_exp(-aR), xM = fast_exp(-aM);
+    out.rayleigh_m = out.rayleigh_m + select(active, L * eR_a * mean_of_exp(aR, xR), zero);
+    out.mie_m = out.mie_m + select(active, L * eM_a * mean_of_exp(aM, xM), zero);
+    z_a = z_b;
+    eR_a = eR_a * xR;
+    eM_a = eM_a * xM;
   }
   return out;
 }
