@@ -57,9 +57,37 @@ void append_segment(ZenithQuadrature& q, int n, double a, double b) {
   }
 }
 
+// The ground segment's nodes crowd toward the horizon: mu = mu_h - (1 + mu_h) y^3 (below). Why:
+// just below the horizon the ground is seen through kilometres of bright haze, toward the nadir
+// through the few metres to kilometres below the node (and the ground's albedo is 0.1), so L rises
+// steeply within a few hundredths of mu_h, where Gauss-Legendre's nearest node was 0.034 (of the
+// segment's length) away. This segment's quadrature was what the refined-tables convergence test
+// found unconverged (docs/reference-solver.md, "Convergence"). Measured at T = 3, luminance of 16
+// views at 0, 1 and 6 km (among them the ground at 80-89.5 deg from the zenith), against 24-node
+// rules (Gauss-Legendre, y^2 and y^3 agree within 0.04 %): 6 Gauss-Legendre nodes erred by up to
+// -1.2 %, 6 nodes of this rule by at most 0.31 % (y^1.5: 0.52 %, y^2: 0.71 %, y^2.5: 0.55 %).
+constexpr double kGroundCrowding = 3.0;
+
+// Appends an n-point rule on [a, b] whose nodes crowd toward b: Gauss-Legendre in y over [0, 1]
+// with mu = b - (b - a) y^p, weights (b - a) p y^(p - 1) w_y (for p = 3 exact for polynomials in
+// mu of degree <= (2n - 3) / 3), the nodes in decreasing mu and the cells tiling [a, b] as above.
+void append_segment_crowded_at_top(ZenithQuadrature& q, int n, double a, double b, double p) {
+  std::vector<double> y, wy;
+  gauss_legendre(n, 0.0, 1.0, y, wy);  // y decreasing: reverse for decreasing mu
+  double top = b;
+  for (int i = n - 1; i >= 0; --i) {
+    const double w = (b - a) * p * std::pow(y[i], p - 1.0) * wy[i];
+    q.mu.push_back(b - (b - a) * std::pow(y[i], p));
+    q.w.push_back(w);
+    q.hi.push_back(top);
+    top -= w;
+    q.lo.push_back(top);
+  }
+}
+
 ZenithQuadrature zenith_quadrature(const TableSizes& n, double mu_h) {
   ZenithQuadrature q;
-  append_segment(q, n.quad_down, -1.0, mu_h);
+  append_segment_crowded_at_top(q, n.quad_down, -1.0, mu_h, kGroundCrowding);
   if (mu_h < 0.0) append_segment(q, n.quad_limb, mu_h, 0.0);
   append_segment(q, n.quad_up, 0.0, 1.0);
   for (double& w : q.w) w *= 2.0 * kPi / n.quad_phi;

@@ -14,7 +14,9 @@
 namespace skyrender {
 
 // Bump whenever the solver's method changes what the tables hold.
-inline constexpr int kScatteringSolverVersion = 2;  // 2: A_M stored over S(nu), internal steps 0.5, h0 = 100 m
+// 2: A_M stored over S(nu), internal steps 0.5, h0 = 100 m; 3: the ground segment of the incoming
+// quadrature crowded toward the horizon (multiple_scattering.cpp, kGroundCrowding).
+inline constexpr int kScatteringSolverVersion = 3;
 
 std::string scattering_cache_key(const AtmosphereParameters& parameters, const TableSizes& sizes, int orders);
 std::filesystem::path scattering_cache_file(const std::filesystem::path& dir, const std::string& key);

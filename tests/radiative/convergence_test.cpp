@@ -27,12 +27,13 @@ double luminance_of(const ReferenceSolver& s, const View& v) {
   return spectrum_to_xyz(s.sky_radiance(r, std::cos(th), std::cos(ts), nu)).Y;
 }
 
-// Known failure (docs/reference-solver.md, "Convergence"): at the ground near the horizon the
-// default tables are converged to ~1 %, not 0.5 % (measured with solver version 2: -0.67 % at 85 deg,
-// -0.79 % at 88 deg, +0.31 % at 25 deg from a sun at 70 deg; every 6 km view within 0.05 %). It also
-// takes ~5 minutes on a loaded 2-core machine. Disabled until the tables are refined; run with
-// --gtest_also_run_disabled_tests.
-TEST(ReferenceSolverConvergence, DISABLED_RefinedTablesChangeRadianceBelowHalfAPercent) {
+// Solver version 2 failed here at the ground near the horizon (-0.67 % at 85 deg, -0.79 % at 88 deg):
+// refining one axis at a time showed the ground segment of the incoming quadrature (6 Gauss-Legendre
+// nodes on [-1, mu_horizon]) responsible, which version 3 crowds toward the horizon
+// (docs/reference-solver.md, "Convergence"). Measured with version 3: every view within 0.38 %
+// (the largest +0.38 % at 25 deg from a sun at 70 deg, -0.25 % at 85 deg, -0.17 % at 88 deg). The
+// refined tables take ~140 s of CPU (about 9 times the default's).
+TEST(ReferenceSolverConvergence, RefinedTablesChangeRadianceBelowHalfAPercent) {
   AtmosphereParameters p;
   p.turbidity = 3.0;
   const Atmosphere a(p);
