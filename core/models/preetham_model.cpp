@@ -43,6 +43,8 @@
 #include <glm/geometric.hpp>
 
 #include "core/common/earth.h"
+#include "core/common/fast_angles.h"
+#include "core/common/fast_exp.h"
 #include "core/models/exponential_optical_depth.h"
 #include "core/models/beer_lambert.h"
 #include "core/models/phase_functions.h"
@@ -141,6 +143,27 @@ class PreethamModel final : public AtmosphereModel {
       }
     }
     for (std::size_t i = 0; i < kRgbChannels; ++i) ground_rgb_[i] = params_.ground_albedo / kPi * E_ground[i];
+
+    const auto folded = [](const PerezCoefficients& k, double scale) {
+      return PerezF{static_cast<float>(scale), static_cast<float>(k.A * scale), static_cast<float>(k.B), static_cast<float>(k.C),
+                    static_cast<float>(k.D), static_cast<float>(k.E)};
+    };
+    perez_Y_ = folded(perez_.Y, zenith_Y_cd_m2_ / F0_Y_);
+    perez_x_ = folded(perez_.x, zenith_x_ / F0_x_);
+    perez_y_ = folded(perez_.y, zenith_y_ / F0_y_);
+    for (int j = 0; j < 3; ++j) {  // the XYZ -> linear sRGB matrix, column by column
+      const Rgb column = to_linear_srgb(Xyz{j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0});
+      for (int c = 0; c < 3; ++c) xyz_to_rgb_[c][j] = column[c];
+    }
+    for (std::size_t i = 0; i < kRgbChannels; ++i) {
+      beta_R_f_[i] = static_cast<float>(beta_R_per_m_[i]);
+      beta_M_f_[i] = static_cast<float>(beta_M_per_m_[i]);
+      sun_f_[i] = static_cast<float>(sun_rgb_[i]);
+    }
+    density_R_f_ = static_cast<float>(density_R_at_observer_);
+    density_M_f_ = static_cast<float>(density_M_at_observer_);
+    inv_H_R_f_ = static_cast<float>(1.0 / params_.rayleigh_scale_height_m);
+    inv_H_M_f_ = static_cast<float>(1.0 / params_.aerosol_scale_height_m);
     return true;
   }
 
@@ -151,6 +174,47 @@ class PreethamModel final : public AtmosphereModel {
     const Rgb ground{static_cast<float>(ground_rgb_[0]), static_cast<float>(ground_rgb_[1]),
                      static_cast<float>(ground_rgb_[2])};
     return ground * seg.transmittance + seg.inscatter;
+  }
+
+  void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
+    const Float4 mu_h(static_cast<float>(mu_horizon_));
+    for (int i = 0; i < views.padded_count(); i += 4) {
+      const Float4 x = Float4::load(views.x + i), z = Float4::load(views.z + i);
+      perez_sky(x, z, radiance.r + i, radiance.g + i, radiance.b + i);
+      // Below the geometric horizon (the ground; rare in a frame, whose ground pixels are objects):
+      // the per-direction form, lane by lane.
+      const Float4 below = z < mu_h;
+      if (!any(below)) continue;
+      for (int k = 0; k < 4; ++k)
+        if (views.z[i + k] < static_cast<float>(mu_horizon_))
+          radiance.set(i + k, sky_radiance(glm::dvec3(views.x[i + k], views.y[i + k], views.z[i + k])));
+    }
+  }
+
+  void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
+    const Float4 zero(0.0f);
+    for (int i = 0; i < views.padded_count(); i += 4) {
+      const Float4 x = Float4::load(views.x + i), z = Float4::load(views.z + i);
+      const Float4 s = min(max(Float4::load(views.length_m + i), zero), Float4(1e7f));
+      // segment()'s flat-Earth paths (finite: exponential_path_factor is bounded).
+      const Float4 climb = s * z;
+      const Float4 sR = s * Float4(density_R_f_) * exponential_path_factor(climb * Float4(inv_H_R_f_));
+      const Float4 sM = s * Float4(density_M_f_) * exponential_path_factor(climb * Float4(inv_H_M_f_));
+      const Float4 cos_t = x * Float4(static_cast<float>(sun_dir_.x)) + z * Float4(static_cast<float>(sun_dir_.z));
+      const Float4 pR = rayleigh_phase_per_sr(cos_t);
+      const Float4 pM = henyey_greenstein_phase_per_sr(cos_t, static_cast<float>(params_.aerosol_g));
+      float* t_out[3] = {transmittance.r + i, transmittance.g + i, transmittance.b + i};
+      float* s_out[3] = {inscatter.r + i, inscatter.g + i, inscatter.b + i};
+      for (std::size_t c = 0; c < kRgbChannels; ++c) {
+        const Float4 tau_R = Float4(beta_R_f_[c]) * sR, tau_M = Float4(beta_M_f_[c]) * sM;
+        const Float4 tau = tau_R + tau_M;
+        const ExtinctionF4 e = fast_beer_lambert(tau);
+        const Float4 positive = tau > zero;
+        e.transmittance.store(t_out[c]);
+        select(positive, (tau_R * pR + tau_M * pM) / select(positive, tau, Float4(1.0f)) * Float4(sun_f_[c]) * e.scattered, zero)
+            .store(s_out[c]);
+      }
+    }
   }
 
   SegmentLight segment(const glm::dvec3& view, double length_m) const override {
@@ -175,6 +239,25 @@ class PreethamModel final : public AtmosphereModel {
   }
 
  private:
+  // perez_sky() on four lanes in float (views with sun-frame x and z), written to r, g, b.
+  void perez_sky(Float4 view_x, Float4 view_z, float* r, float* g, float* b) const {
+    const Float4 cos_theta = max(view_z, Float4(1e-4f));  // perez_F's clamp (and max(0, z) before it)
+    const Float4 cos_gamma =
+        max(min(view_x * Float4(static_cast<float>(sun_dir_.x)) + view_z * Float4(static_cast<float>(sun_dir_.z)), Float4(1.0f)),
+            Float4(-1.0f));
+    const Float4 gamma = fast_acos(cos_gamma), cos2_gamma = cos_gamma * cos_gamma;
+    const auto F = [&](const PerezF& k) {
+      return (Float4(k.P) + Float4(k.Q) * fast_exp(Float4(k.B) / cos_theta)) *
+             (Float4(1.0f) + Float4(k.C) * fast_exp(Float4(k.D) * gamma) + Float4(k.E) * cos2_gamma);
+    };
+    const Float4 Y = F(perez_Y_), cx = F(perez_x_), cy = F(perez_y_);  // already times V_zenith / F(0, theta_s)
+    // Yxy -> XYZ -> linear sRGB (core/spectral/color.h), a negative channel clamped to 0.
+    const Float4 X = cx * Y / cy, Z = (Float4(1.0f) - cx - cy) * Y / cy;
+    float* out[3] = {r, g, b};
+    for (int c = 0; c < 3; ++c)
+      max(Float4(xyz_to_rgb_[c][0]) * X + Float4(xyz_to_rgb_[c][1]) * Y + Float4(xyz_to_rgb_[c][2]) * Z, Float4(0.0f)).store(out[c]);
+  }
+
   // The Perez sky of the paper at a view above the horizontal (theta clamped to 90 deg).
   Rgb perez_sky(const glm::dvec3& view) const {
     const double cos_theta = std::max(0.0, view.z);
@@ -205,6 +288,16 @@ class PreethamModel final : public AtmosphereModel {
   double observer_radius_m_ = earth::kGroundRadius_m, mu_horizon_ = 0.0;
   double density_R_at_observer_ = 1.0, density_M_at_observer_ = 1.0;
   ChannelValues beta_R_per_m_{}, beta_M_per_m_{}, sun_rgb_{}, ground_rgb_{};
+  // The batch path's per-frame constants (prepare). A Perez function with its normalisation
+  // V_zenith / F(0, theta_s) folded into the first factor: V = (P + Q exp(B / cos theta))
+  // (1 + C exp(D gamma) + E cos^2 gamma), P = V_zenith / F0, Q = A P.
+  struct PerezF {
+    float P, Q, B, C, D, E;
+  };
+  PerezF perez_Y_{}, perez_x_{}, perez_y_{};
+  float xyz_to_rgb_[3][3]{};
+  float beta_R_f_[kRgbChannels]{}, beta_M_f_[kRgbChannels]{}, sun_f_[kRgbChannels]{};
+  float density_R_f_ = 1.0f, density_M_f_ = 1.0f, inv_H_R_f_ = 0.0f, inv_H_M_f_ = 0.0f;
 };
 
 }  // namespace
