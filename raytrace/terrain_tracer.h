@@ -83,7 +83,7 @@ class TerrainTracer {
   // Closest hits of the lanes of a packet whose bit is set in `lanes` (bit i: lane i), in place:
   // the same rays give the same hits, bit for bit, as intersect. Lanes not traced come back as
   // misses (their tfar untouched). Thread-safe.
-  virtual void intersect_packet(RayHitPacket& packet, std::uint32_t lanes = 0xFFFFu) const = 0;
+  virtual void intersect_packet(RayHitPacket& packet, std::uint32_t lanes) const = 0;
   // Occlusion of a batch (shadow rays): occluded[i] true when something lies in [tnear, tfar].
   // Writes RayBatch::kSize flags; lanes at or beyond count are false.
   virtual void occluded(const RayBatch& rays, bool* occluded) const = 0;
