@@ -1,7 +1,8 @@
 // Per-call cost of sky_radiance() and segment() of every analytic model, the two calls made for
 // every pixel of every frame. Each iteration evaluates a fixed, deterministic set of 4096 view
 // directions (the whole sphere, so above and below the horizon) and, for segment(), lengths from
-// 100 m to 100 km; items/s is calls per second. Also prepare() once per condition change.
+// 100 m to 100 km; items/s is calls per second. The same through the batch forms
+// (sky_radiance_batch, segment_batch), and prepare() once per condition change.
 //   build-bl/bench/models_bench --benchmark_min_time=0.2
 #include <cmath>
 #include <functional>
@@ -87,9 +88,52 @@ void BM_prepare(benchmark::State& state) {
   state.SetLabel(std::string(model->name()));
 }
 
+// The batch forms (what the renderer calls: a 16x16 tile's pixels at a time, float, four lanes),
+// on the same directions and lengths in batches of ViewBatch::kCapacity; items/s is pixels per second.
+std::vector<ViewBatch> batches() {
+  const auto dirs = directions();
+  const auto d = lengths_m();
+  std::vector<ViewBatch> out(kCalls / ViewBatch::kCapacity);
+  for (int i = 0; i < kCalls; ++i) {
+    ViewBatch& b = out[static_cast<std::size_t>(i / ViewBatch::kCapacity)];
+    b.push(static_cast<float>(dirs[i].x), static_cast<float>(dirs[i].y), static_cast<float>(dirs[i].z), static_cast<float>(d[i]));
+  }
+  return out;
+}
+
+void BM_sky_radiance_batch(benchmark::State& state) {
+  auto model = make(static_cast<int>(state.range(0)));
+  model->prepare(frame_conditions());
+  const auto views = batches();
+  RgbBatch out;
+  for (auto _ : state)
+    for (const ViewBatch& b : views) {
+      model->sky_radiance_batch(b, out);
+      benchmark::DoNotOptimize(out.r[0]);
+    }
+  state.SetItemsProcessed(state.iterations() * kCalls);
+  state.SetLabel(std::string(model->name()));
+}
+
+void BM_segment_batch(benchmark::State& state) {
+  auto model = make(static_cast<int>(state.range(0)));
+  model->prepare(frame_conditions());
+  const auto views = batches();
+  RgbBatch t, s;
+  for (auto _ : state)
+    for (const ViewBatch& b : views) {
+      model->segment_batch(b, t, s);
+      benchmark::DoNotOptimize(s.r[0]);
+    }
+  state.SetItemsProcessed(state.iterations() * kCalls);
+  state.SetLabel(std::string(model->name()));
+}
+
 // 0 none, 1 hoffman-preetham, 2 preetham, 3 nielsen.
 BENCHMARK(BM_sky_radiance)->DenseRange(0, 3);
 BENCHMARK(BM_segment)->DenseRange(0, 3);
+BENCHMARK(BM_sky_radiance_batch)->DenseRange(0, 3);
+BENCHMARK(BM_segment_batch)->DenseRange(0, 3);
 BENCHMARK(BM_prepare)->DenseRange(0, 3);
 
 }  // namespace

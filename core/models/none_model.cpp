@@ -1,5 +1,7 @@
 #include "core/models/none_model.h"
 
+#include <algorithm>
+
 namespace skyrender {
 namespace {
 
@@ -22,6 +24,14 @@ class NoneModel final : public AtmosphereModel {
   // renderer's object (lit by the shared lighting), so the "sky" is black in every direction.
   Rgb sky_radiance(const glm::dvec3&) const override { return Rgb{0.0f}; }
   SegmentLight segment(const glm::dvec3&, double) const override { return SegmentLight{Rgb{1.0f}, Rgb{0.0f}}; }
+  void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
+    std::fill_n(radiance.r, views.count, 0.0f), std::fill_n(radiance.g, views.count, 0.0f), std::fill_n(radiance.b, views.count, 0.0f);
+  }
+  void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
+    std::fill_n(transmittance.r, views.count, 1.0f), std::fill_n(transmittance.g, views.count, 1.0f);
+    std::fill_n(transmittance.b, views.count, 1.0f);
+    std::fill_n(inscatter.r, views.count, 0.0f), std::fill_n(inscatter.g, views.count, 0.0f), std::fill_n(inscatter.b, views.count, 0.0f);
+  }
 
  private:
   bool prepared_ = false;
