@@ -23,7 +23,11 @@
 namespace skyrender {
 namespace {
 
-constexpr int kTile = 16;
+// The cast's tiles (the shading pass has its own): 64x8 pixels, 16 x 2 blocks. Against 16x16
+// tiles the pass was ~3 % faster (17.9 against 18.5 ms, interleaved runs): a tile's stores touch
+// 8 rows of the frame buffers instead of 16, each row in longer runs. Tile edges fall on
+// multiples of 4, so the blocks, and so the bits, do not depend on the tile shape.
+constexpr int kTileWidth = 64, kTileHeight = 8;
 // 4x4 rays per TerrainTracer packet, lane nx * row + column for a block nx pixels wide: the used
 // lanes come first, as they did in the RayBatch this packet replaced (4 * row + column for every
 // full block, and the same lanes as before in the partial blocks at the frame's edges).
@@ -140,13 +144,20 @@ void FrameRenderer::resolve_row_of_4(const RayHitPacket& packet, int row, const 
 // buffers (5.5 MB at 1280x720) do not stay in the 2 MB L2 from one frame to the next, and the
 // pass writes them 4 pixels at a time, rows 5 kB apart: those stores cost ~4 ms of the pass
 // (measured: the same pass storing into a 4-pixel scratch buffer was 4 ms faster); with this
-// prefetch, ~1 ms. Prefetching each 4-row band as it starts, or the next band, was no better.
+// prefetch, ~1 ms (64x8 tiles: 17.9 against 18.8 ms without). Prefetching each 4-row band as it
+// starts, or the next band, and prefetchw instead of prefetcht0, were no better.
 void FrameRenderer::prefetch_tile_buffers(int x0, int y0, int x1, int y1) const {
+  constexpr std::size_t kLine = 64;
+  const auto lines = [](const void* first, const void* last) {
+    const char* p = static_cast<const char*>(first);
+    for (; p < static_cast<const char*>(last); p += kLine) prefetch(p);
+    prefetch(last);
+  };
   for (int y = y0; y < y1; ++y) {
     const std::size_t first = static_cast<std::size_t>(y) * width_ + x0, last = first + (x1 - x0) - 1;
-    prefetch(&t_[first]), prefetch(&t_[last]);
-    prefetch(&kind_[first]), prefetch(&kind_[last]);
-    prefetch(&lit_[first]), prefetch(&lit_[last]);
+    lines(&t_[first], &t_[last]);
+    lines(&kind_[first], &kind_[last]);
+    lines(&lit_[first], &lit_[last]);
   }
 }
 
@@ -252,15 +263,15 @@ void FrameRenderer::cast_tile(const PixelDirections& directions, const glm::dvec
 FrameTimes FrameRenderer::cast(const FrameSetup& setup) {
   FrameTimes times;
   const PixelDirections directions(PinholeCamera(setup.pose, setup.vertical_fov_deg, width_, height_));
-  const int tiles_x = (width_ + kTile - 1) / kTile, tiles_y = (height_ + kTile - 1) / kTile;
+  const int tiles_x = (width_ + kTileWidth - 1) / kTileWidth, tiles_y = (height_ + kTileHeight - 1) / kTileHeight;
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> shadow_rays{0};
   tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
     std::uint64_t local = 0;
     for (int ty = r.rows().begin(); ty < r.rows().end(); ++ty)
       for (int tx = r.cols().begin(); tx < r.cols().end(); ++tx)
-        cast_tile(directions, setup.pose.position_world, tx * kTile, ty * kTile, std::min((tx + 1) * kTile, width_),
-                  std::min((ty + 1) * kTile, height_), setup.sun_world, local);
+        cast_tile(directions, setup.pose.position_world, tx * kTileWidth, ty * kTileHeight, std::min((tx + 1) * kTileWidth, width_),
+                  std::min((ty + 1) * kTileHeight, height_), setup.sun_world, local);
     shadow_rays += local;
   });
   times.raycast_ms = ms_since(t0);
