@@ -52,10 +52,16 @@ struct ExtinctionF4 {
 inline ExtinctionF4 fast_beer_lambert(Float4 tau) {
   const Float4 positive = tau > Float4(0.0f);  // false for NaN: no depth
   const Float4 small = tau < Float4(1e-2f);
-  const Float4 c = tau * (Float4(1.0f) - tau * (Float4(0.5f) - tau * (Float4(1.0f / 6.0f) - tau * Float4(1.0f / 24.0f))));
-  const Float4 t = fast_exp(-tau);
-  const Float4 transmittance = select(small, Float4(1.0f) - c, t);
-  const Float4 scattered = select(small, c, Float4(1.0f) - t);
+  Float4 transmittance, scattered;
+  if (!any(small)) {  // the usual case of a long path: only the exponential
+    transmittance = fast_exp(-tau);
+    scattered = Float4(1.0f) - transmittance;
+  } else {
+    const Float4 c = tau * (Float4(1.0f) - tau * (Float4(0.5f) - tau * (Float4(1.0f / 6.0f) - tau * Float4(1.0f / 24.0f))));
+    const Float4 t = all(small) ? Float4(0.0f) : fast_exp(-tau);
+    transmittance = select(small, Float4(1.0f) - c, t);
+    scattered = select(small, c, Float4(1.0f) - t);
+  }
   return {select(positive, transmittance, Float4(1.0f)), select(positive, scattered, Float4(0.0f))};
 }
 

@@ -60,6 +60,7 @@ inline Float4 mean_of_exp(Float4 a, Float4 exp_minus_a) {
   const Float4 series =
       Float4(1.0f) +
       a * (Float4(-0.5f) + a * (Float4(1.0f / 6.0f) + a * (Float4(-1.0f / 24.0f) + a * (Float4(1.0f / 120.0f) + a * Float4(-1.0f / 720.0f)))));
+  if (all(small)) return series;
   return select(small, series, (Float4(1.0f) - exp_minus_a) / select(small, Float4(1.0f), a));
 }
 
