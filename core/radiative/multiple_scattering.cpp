@@ -57,20 +57,22 @@ void append_segment(ZenithQuadrature& q, int n, double a, double b) {
   }
 }
 
-// The ground segment's nodes crowd toward the horizon: mu = mu_h - (1 + mu_h) y^3 (below). Why:
-// just below the horizon the ground is seen through kilometres of bright haze, toward the nadir
-// through the few metres to kilometres below the node (and the ground's albedo is 0.1), so L rises
-// steeply within a few hundredths of mu_h, where Gauss-Legendre's nearest node was 0.034 (of the
-// segment's length) away. This segment's quadrature was what the refined-tables convergence test
-// found unconverged (docs/reference-solver.md, "Convergence"). Measured at T = 3, luminance of 16
-// views at 0, 1 and 6 km (among them the ground at 80-89.5 deg from the zenith), against 24-node
-// rules (Gauss-Legendre, y^2 and y^3 agree within 0.04 %): 6 Gauss-Legendre nodes erred by up to
-// -1.2 %, 6 nodes of this rule by at most 0.31 % (y^1.5: 0.52 %, y^2: 0.71 %, y^2.5: 0.55 %).
-constexpr double kGroundCrowding = 3.0;
+// The ground segment's nodes crowd toward the horizon: mu = mu_h - (1 + mu_h) y^2 (below). Why: the
+// distance to the ground, d(mu) = -r mu - sqrt(r^2 mu^2 - (r^2 - R_g^2)), has a square-root
+// singularity at the horizon, d ~ rho - sqrt(2 r rho (mu_h - mu)), and the radiance of the ground
+// seen through the haze is a smooth function of d (bright haze over the tangent's tens of km, the
+// dark ground, albedo 0.1, over the few metres toward the nadir), so L(mu) rises like a square root
+// within a few hundredths of mu_h; in y it is smooth. This segment was what the refined-tables
+// convergence test found unconverged (docs/reference-solver.md, "Convergence"). Measured against
+// 24-node rules (Gauss-Legendre and y^2 agree within 0.06 %), luminance of 16 views at 0, 1 and
+// 6 km, worst error: 6 Gauss-Legendre nodes -1.18 % (T = 3) / -1.46 % (T = 10); 6 nodes of this rule
+// -0.71 / -1.20 %, 8 nodes (the default) -0.12 / +0.19 %; y^3 with 6 nodes +0.31 / +2.84 %.
+constexpr double kGroundCrowding = 2.0;
 
 // Appends an n-point rule on [a, b] whose nodes crowd toward b: Gauss-Legendre in y over [0, 1]
-// with mu = b - (b - a) y^p, weights (b - a) p y^(p - 1) w_y (for p = 3 exact for polynomials in
-// mu of degree <= (2n - 3) / 3), the nodes in decreasing mu and the cells tiling [a, b] as above.
+// with mu = b - (b - a) y^p, weights (b - a) p y^(p - 1) w_y (for p = 2 exact for polynomials in
+// mu of degree <= n - 1, and for a + b sqrt(b - mu) as well), the nodes in decreasing mu and the
+// cells tiling [a, b] as above.
 void append_segment_crowded_at_top(ZenithQuadrature& q, int n, double a, double b, double p) {
   std::vector<double> y, wy;
   gauss_legendre(n, 0.0, 1.0, y, wy);  // y decreasing: reverse for decreasing mu

@@ -15,8 +15,9 @@ namespace skyrender {
 
 // Bump whenever the solver's method changes what the tables hold.
 // 2: A_M stored over S(nu), internal steps 0.5, h0 = 100 m; 3: the ground segment of the incoming
-// quadrature crowded toward the horizon (multiple_scattering.cpp, kGroundCrowding).
-inline constexpr int kScatteringSolverVersion = 3;
+// quadrature crowded toward the horizon as y^3 (never baked: wrong by +2.8 % at T = 10); 4: crowded
+// as y^2 with 8 nodes instead of 6 (multiple_scattering.cpp, kGroundCrowding).
+inline constexpr int kScatteringSolverVersion = 4;
 
 std::string scattering_cache_key(const AtmosphereParameters& parameters, const TableSizes& sizes, int orders);
 std::filesystem::path scattering_cache_file(const std::filesystem::path& dir, const std::string& key);

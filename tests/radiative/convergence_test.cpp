@@ -29,10 +29,11 @@ double luminance_of(const ReferenceSolver& s, const View& v) {
 
 // Solver version 2 failed here at the ground near the horizon (-0.67 % at 85 deg, -0.79 % at 88 deg):
 // refining one axis at a time showed the ground segment of the incoming quadrature (6 Gauss-Legendre
-// nodes on [-1, mu_horizon]) responsible, which version 3 crowds toward the horizon
-// (docs/reference-solver.md, "Convergence"). Measured with version 3: every view within 0.38 %
-// (the largest +0.38 % at 25 deg from a sun at 70 deg, -0.25 % at 85 deg, -0.17 % at 88 deg). The
-// refined tables take ~140 s of CPU (about 9 times the default's).
+// nodes on [-1, mu_horizon]) responsible, which version 4 crowds toward the horizon with 8 nodes
+// (docs/reference-solver.md, "Convergence"). Measured with version 4: every view within 0.33 %
+// (+0.33 % at 25 deg from a sun at 70 deg, -0.29 % at 85 deg, -0.19 % at 88 deg, 6 km within 0.06 %).
+// The refined tables take ~9 times the default's precomputation (214 s for this test at a load
+// average of 6 on 2 cores).
 TEST(ReferenceSolverConvergence, RefinedTablesChangeRadianceBelowHalfAPercent) {
   AtmosphereParameters p;
   p.turbidity = 3.0;
