@@ -1,11 +1,13 @@
 #pragma once
-// FrameRenderer: one frame, in two passes over 16x16-pixel tiles (TBB, one tile per task; every
-// pixel depends only on its own inputs, so the bytes do not depend on the thread count):
-//   1. ray cast: primary rays in coherent 4x4 packets against the terrain, the ground sphere
-//      analytically (rays that miss the terrain patch but point below the horizon), then occlusion
-//      rays toward the sun for lit points (only when shadows are on and the surface faces the sun);
-//   2. shade: L = L0 * transmittance + inscatter for objects (L0 from the shared Lighting), the
-//      model's sky radiance for the sky.
+// FrameRenderer: one frame, in two passes over tiles (TBB, one tile per task; every pixel depends
+// only on its own inputs, so the bytes do not depend on the thread count):
+//   1. ray cast (frame_cast.cpp), 64x8-pixel tiles: primary rays in coherent 4x4 packets against
+//      the terrain, the ground sphere analytically (rays that miss the terrain patch but point
+//      below the horizon), then occlusion rays toward the sun for lit points (only when shadows
+//      are on and the surface faces the sun);
+//   2. shade (frame_renderer.cpp), 16x16-pixel tiles: each tile's sky pixels and its object pixels
+//      go to the model as one batch each (atmosphere_model.h, ViewBatch); L = L0 * transmittance +
+//      inscatter for objects (L0 from the shared Lighting), the model's sky radiance for the sky.
 // The passes are timed separately (raycast_ms, shade_ms in fps.csv).
 #include <cstdint>
 #include <vector>
