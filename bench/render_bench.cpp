@@ -6,8 +6,9 @@
 //                               column of /1). Both report cpu_all_ms, the process's CPU per
 //                               frame over all threads: /2 against /1 shows whether the second
 //                               thread adds work even when the machine has no free core
-//   BM_Frame/model              ray cast + shade of a whole frame with each model (shadows on),
+//   BM_Frame/model/threads      ray cast + shade of a whole frame with each model (shadows on),
 //                               counters raycast_ms and shade_ms; ratio to `none` from one run
+//                               (on a shared machine compare the CPU column of /1: all the work)
 //   BM_WriteExr, BM_WritePng    the writers (PNG includes the OCIO encode)
 // Run: build/bench/render_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
@@ -151,6 +152,7 @@ void BM_RaycastPass(benchmark::State& state) {
 }
 
 void BM_Frame(benchmark::State& state, const std::string& model_name) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   Fixture& f = fixture();
   sr::FrameRenderer renderer(Fixture::kWidth, Fixture::kHeight, &f.terrain, f.tracer.get(), *f.lighting, true, sr::Rgb(0.1f));
   sr::ModelBuildOptions build;
@@ -199,12 +201,12 @@ void BM_WritePng(benchmark::State& state) {
 
 BENCHMARK(BM_RawEmbree16)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RaycastPass)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK_CAPTURE(BM_Frame, none, std::string("none"))->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK_CAPTURE(BM_Frame, hoffman_preetham, std::string("hoffman-preetham"))->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK_CAPTURE(BM_Frame, nielsen, std::string("nielsen"))->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK_CAPTURE(BM_Frame, preetham, std::string("preetham"))->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK_CAPTURE(BM_Frame, thesis, std::string("thesis"))->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK_CAPTURE(BM_Frame, reference, std::string("reference"))->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_Frame, none, std::string("none"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_Frame, hoffman_preetham, std::string("hoffman-preetham"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_Frame, nielsen, std::string("nielsen"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_Frame, preetham, std::string("preetham"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_Frame, thesis, std::string("thesis"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_Frame, reference, std::string("reference"))->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
 BENCHMARK(BM_WriteExr)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
