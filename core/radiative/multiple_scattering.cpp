@@ -57,16 +57,19 @@ void append_segment(ZenithQuadrature& q, int n, double a, double b) {
   }
 }
 
-// The ground segment's nodes crowd toward the horizon: mu = mu_h - (1 + mu_h) y^2 (below). Why: the
-// distance to the ground, d(mu) = -r mu - sqrt(r^2 mu^2 - (r^2 - R_g^2)), has a square-root
-// singularity at the horizon, d ~ rho - sqrt(2 r rho (mu_h - mu)), and the radiance of the ground
-// seen through the haze is a smooth function of d (bright haze over the tangent's tens of km, the
-// dark ground, albedo 0.1, over the few metres toward the nadir), so L(mu) rises like a square root
-// within a few hundredths of mu_h; in y it is smooth. This segment was what the refined-tables
-// convergence test found unconverged (docs/reference-solver.md, "Convergence"). Measured against
-// 24-node rules (Gauss-Legendre and y^2 agree within 0.06 %), luminance of 16 views at 0, 1 and
-// 6 km, worst error: 6 Gauss-Legendre nodes -1.18 % (T = 3) / -1.46 % (T = 10); 6 nodes of this rule
-// -0.71 / -1.20 %, 8 nodes (the default) -0.12 / +0.19 %; y^3 with 6 nodes +0.31 / +2.84 %.
+// The ground segment of the coarse quadrature (orders >= 3) has 4 nodes crowding toward the horizon:
+// mu = mu_h - (1 + mu_h) y^2 (below). Why: the distance to the ground, d(mu) = -r mu -
+// sqrt(r^2 mu^2 - (r^2 - R_g^2)), has a square-root singularity at the horizon, d ~ rho -
+// sqrt(2 r rho (mu_h - mu)), and the radiance of the ground seen through the haze is a smooth
+// function of d (bright haze over the tangent's tens of km, the dark ground, albedo 0.1, toward the
+// nadir), so L(mu) rises like a square root within a few hundredths of mu_h; in y it is smooth. The
+// 3 Gauss-Legendre nodes the coarse quadrature had (the nearest 0.11 of the segment from the
+// horizon) were what the refined-tables convergence test found unconverged (docs/reference-solver.md,
+// "Convergence"). Measured against 24-node rules (Gauss-Legendre and y^2 agree within 0.06 %),
+// luminance of 16 views at 0, 1 and 6 km, worst error: version 2 (6 + 3 Gauss-Legendre nodes) -1.18 %
+// (T = 3) / -1.46 % (T = 10); this rule for orders >= 3 with the full quadrature's 6 Gauss-Legendre
+// nodes for orders 1-2: -0.20 / +0.19 % (crowding those as well, 8 nodes: -0.12 / +0.19 %, for ~5 %
+// more precomputation; 3 crowded coarse nodes: -0.71 / -1.25 %).
 constexpr double kGroundCrowding = 2.0;
 
 // Appends an n-point rule on [a, b] whose nodes crowd toward b: Gauss-Legendre in y over [0, 1]
@@ -87,9 +90,11 @@ void append_segment_crowded_at_top(ZenithQuadrature& q, int n, double a, double 
   }
 }
 
-ZenithQuadrature zenith_quadrature(const TableSizes& n, double mu_h) {
+// crowding: the ground segment's exponent p (1 = Gauss-Legendre in mu).
+ZenithQuadrature zenith_quadrature(const TableSizes& n, double mu_h, double crowding) {
   ZenithQuadrature q;
-  append_segment_crowded_at_top(q, n.quad_down, -1.0, mu_h, kGroundCrowding);
+  if (crowding != 1.0) append_segment_crowded_at_top(q, n.quad_down, -1.0, mu_h, crowding);
+  else append_segment(q, n.quad_down, -1.0, mu_h);
   if (mu_h < 0.0) append_segment(q, n.quad_limb, mu_h, 0.0);
   append_segment(q, n.quad_up, 0.0, 1.0);
   for (double& w : q.w) w *= 2.0 * kPi / n.quad_phi;
@@ -138,8 +143,9 @@ void add_scaled(ScatteringTables& to, const ScatteringTables& from, const FloatS
 
 class OrderSolver {
  public:
-  // n: the tables' sizes (outputs); qn: the incoming quadrature's sizes (its quad_* fields).
-  OrderSolver(const Atmosphere& atm, const TableSizes& n, const TableSizes& qn)
+  // n: the tables' sizes (outputs); qn: the incoming quadrature's sizes (its quad_* fields);
+  // ground_crowding: the exponent of its ground segment (1 = Gauss-Legendre, zenith_quadrature).
+  OrderSolver(const Atmosphere& atm, const TableSizes& n, const TableSizes& qn, double ground_crowding)
       : atm_(atm),
         n_(n),
         qn_(qn),
@@ -153,7 +159,7 @@ class OrderSolver {
     tbb::parallel_for(0, n.r, [&](int i) {
       const double r = grid_.r_at(i);
       const double mu_h = i == 0 ? 0.0 : -std::sqrt(std::max(0.0, 1.0 - std::pow(atm.ground_radius_m() / r, 2)));
-      quad_[i] = zenith_quadrature(qn, mu_h);
+      quad_[i] = zenith_quadrature(qn, mu_h, ground_crowding);
       // Aerosol kernel per outgoing direction (zenith node o, azimuth node l), incoming zenith node q
       // and incoming azimuth pair +-phi_k (L is even in azimuth):
       //   K2[o][q][l][k] = integral of P(o . w) over the cells of (q, +phi_k) and (q, -phi_k),
@@ -323,13 +329,13 @@ ScatteringTables precompute_scattering(const Atmosphere& atm, const TableSizes& 
   // full incoming quadrature; from order 3 on the radiance is smooth and a quadrature with half the
   // nodes per dimension is used (measured at T = 10, sky radiance at the ground: the full one for
   // every order changes it by 0.2-0.5 %, toward the Monte Carlo, for 3.5 times the precomputation).
-  const OrderSolver solver(atm, sizes, sizes);
+  const OrderSolver solver(atm, sizes, sizes, 1.0);
   TableSizes coarse = sizes;
   coarse.quad_up = std::max(2, sizes.quad_up / 2);
   coarse.quad_limb = std::max(1, sizes.quad_limb / 2);
-  coarse.quad_down = std::max(2, sizes.quad_down / 2);
+  coarse.quad_down = std::max(2, sizes.quad_down * 2 / 3);  // 4 crowded nodes: see kGroundCrowding
   coarse.quad_phi = std::max(4, 2 * (sizes.quad_phi / 4));
-  const OrderSolver smooth_solver(atm, sizes, coarse);
+  const OrderSolver smooth_solver(atm, sizes, coarse, kGroundCrowding);
   ScatteringTables total;  // fields of orders 1..K-1 (what view rays need), E of orders 1..K
   total.sizes = sizes;
   std::vector<FloatSpectrum> ground_sum(sizes.mu_s, FloatSpectrum(0.0f));

@@ -33,7 +33,7 @@ struct TableSizes {
   int phi = 13;        // outgoing azimuth nodes of A_M, uniform over [0, pi]; must be quad_phi / 2 + 1
   int quad_up = 10;    // Gauss-Legendre nodes of the incoming quadrature in mu over [0, 1]
   int quad_limb = 4;   //   ... over [mu_horizon(r), 0] (the limb seen from above the ground)
-  int quad_down = 8;   //   ... over [-1, mu_horizon(r)] (the ground), crowded toward the horizon (y^2)
+  int quad_down = 6;   //   ... over [-1, mu_horizon(r)] (the ground)
   int quad_phi = 24;   // incoming azimuths, uniform over [0, 2 pi) (periodic trapezoid)
   static TableSizes scaled(double scale);
   bool operator==(const TableSizes&) const = default;

@@ -28,12 +28,12 @@ double luminance_of(const ReferenceSolver& s, const View& v) {
 }
 
 // Solver version 2 failed here at the ground near the horizon (-0.67 % at 85 deg, -0.79 % at 88 deg):
-// refining one axis at a time showed the ground segment of the incoming quadrature (6 Gauss-Legendre
-// nodes on [-1, mu_horizon]) responsible, which version 4 crowds toward the horizon with 8 nodes
-// (docs/reference-solver.md, "Convergence"). Measured with version 4: every view within 0.33 %
-// (+0.33 % at 25 deg from a sun at 70 deg, -0.29 % at 85 deg, -0.19 % at 88 deg, 6 km within 0.06 %).
-// The refined tables take ~9 times the default's precomputation (214 s for this test at a load
-// average of 6 on 2 cores).
+// refining one axis at a time showed the ground segment of the incoming quadrature responsible, that of
+// the coarse quadrature of orders >= 3 (3 Gauss-Legendre nodes on [-1, mu_horizon]), which version 5
+// crowds toward the horizon with 4 nodes (docs/reference-solver.md, "Convergence"). Measured with
+// version 5: every view within 0.33 % (+0.33 % at 25 deg from a sun at 70 deg, -0.30 % at 85 deg,
+// -0.27 % at 88 deg, 6 km within 0.06 %). The refined tables take ~9 times the default's
+// precomputation (~150 s of CPU).
 TEST(ReferenceSolverConvergence, RefinedTablesChangeRadianceBelowHalfAPercent) {
   AtmosphereParameters p;
   p.turbidity = 3.0;
