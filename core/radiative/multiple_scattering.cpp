@@ -217,6 +217,39 @@ class OrderSolver {
     });
   }
 
+  // A node of the tables (radius index i = node / n_.mu_s, sun index node % n_.mu_s) and its
+  // zenith quadrature, as both trace_rays() and solve() walk them.
+  struct NodeGeometry {
+    int i = 0, nq = 0;
+    double r = 0.0, mu_s = 0.0, sin_s = 0.0;
+    const ZenithQuadrature* zq = nullptr;
+  };
+  NodeGeometry node_geometry(std::size_t node) const {
+    NodeGeometry g;
+    g.i = static_cast<int>(node / n_.mu_s);
+    g.r = grid_.r_at(g.i);
+    g.mu_s = grid_.mu_s_at(static_cast<int>(node % n_.mu_s));
+    g.sin_s = std::sqrt(std::max(0.0, 1.0 - g.mu_s * g.mu_s));
+    g.zq = &quad_[g.i];
+    g.nq = static_cast<int>(g.zq->mu.size());
+    return g;
+  }
+  // The node's quadrature rays: every zenith direction q with a weight, and azimuths k in
+  // [0, quad_phi / 2] (the other half mirrors them), with the sine of the zenith angle, the azimuth
+  // phi from the sun and the cosine nu to the sun: f(q, k, mu, sin_theta, phi, nu).
+  template <typename F>
+  void for_each_ray(const NodeGeometry& g, F&& f) const {
+    const int half = qn_.quad_phi / 2;
+    for (int q = 0; q < g.nq; ++q) {
+      if (g.zq->w[q] == 0.0) continue;
+      const double mu = g.zq->mu[q], sq = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+      for (int k = 0; k <= half; ++k) {
+        const double phi = 2.0 * kPi * k / qn_.quad_phi;
+        f(q, k, mu, sq, phi, mu * g.mu_s + sq * g.sin_s * std::cos(phi));
+      }
+    }
+  }
+
   // Every ray of every node traced once (RayIntegrator::trace), for solve() with sources without
   // single scattering: the orders >= 3 all march the same rays through the same atmosphere, and
   // re-reading the traced nodes leaves out the march, the columns and the table coordinates (about
@@ -226,20 +259,12 @@ class OrderSolver {
     std::vector<NodeRays> traced(nodes);
     const int half = qn_.quad_phi / 2;
     tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t node) {
-      const int i = static_cast<int>(node / n_.mu_s), j = static_cast<int>(node % n_.mu_s);
-      const double r = grid_.r_at(i), mu_s = grid_.mu_s_at(j), ss = std::sqrt(std::max(0.0, 1.0 - mu_s * mu_s));
-      const ZenithQuadrature& zq = quad_[i];
-      const int nq = static_cast<int>(zq.mu.size());
+      const NodeGeometry g = node_geometry(node);
       NodeRays& t = traced[node];
-      t.rays.resize(static_cast<std::size_t>(nq) * (half + 1));
-      for (int q = 0; q < nq; ++q) {
-        if (zq.w[q] == 0.0) continue;
-        const double mu = zq.mu[q], sq = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-        for (int k = 0; k <= half; ++k) {
-          const double nu = mu * mu_s + sq * ss * std::cos(2.0 * kPi * k / qn_.quad_phi);
-          t.rays[static_cast<std::size_t>(q) * (half + 1) + k] = rays_.trace(r, mu, mu_s, nu, 1e30, true, t.nodes);
-        }
-      }
+      t.rays.resize(static_cast<std::size_t>(g.nq) * (half + 1));
+      for_each_ray(g, [&](int q, int k, double mu, double, double, double nu) {
+        t.rays[static_cast<std::size_t>(q) * (half + 1) + k] = rays_.trace(g.r, mu, g.mu_s, nu, 1e30, true, t.nodes);
+      });
       t.nodes.shrink_to_fit();
     });
     return traced;
@@ -256,35 +281,29 @@ class OrderSolver {
     t.sky_irradiance.assign(nodes, FloatSpectrum(0.0f));
     const int half = qn_.quad_phi / 2;
     tbb::parallel_for(std::size_t{0}, nodes, [&](std::size_t node) {
-      const int i = static_cast<int>(node / n_.mu_s), j = static_cast<int>(node % n_.mu_s);
-      const double r = grid_.r_at(i), mu_s = grid_.mu_s_at(j), ss = std::sqrt(std::max(0.0, 1.0 - mu_s * mu_s));
-      const ZenithQuadrature& zq = quad_[i];
-      const int nq = static_cast<int>(zq.mu.size());
+      const NodeGeometry g = node_geometry(node);
+      const int i = g.i, nq = g.nq;
+      const double r = g.r, mu_s = g.mu_s, ss = g.sin_s;
+      const ZenithQuadrature& zq = *g.zq;
       std::vector<FloatSpectrum> L(static_cast<std::size_t>(nq) * (half + 1), FloatSpectrum(0.0f));
       RadianceMoments m;
       FloatSpectrum e(0.0f);
-      for (int q = 0; q < nq; ++q) {
-        if (zq.w[q] == 0.0) continue;
-        const double mu = zq.mu[q], sq = std::sqrt(std::max(0.0, 1.0 - mu * mu));
-        for (int k = 0; k <= half; ++k) {
-          const double phi = 2.0 * kPi * k / qn_.quad_phi;
-          const double nu = mu * mu_s + sq * ss * std::cos(phi);
-          const std::size_t ray = static_cast<std::size_t>(q) * (half + 1) + k;
-          const FloatSpectrum l = traced ? rays_.read((*traced)[node].rays[ray], (*traced)[node].nodes, sources)
-                                         : rays_.integrate(r, mu, mu_s, nu, 1e30, sources, true).inscatter;
-          L[ray] = l;
-          // The pair +-phi (once for 0 and pi): moments of w w^T L, the y-moments cancel.
-          const float w = static_cast<float>(zq.w[q] * ((k == 0 || k == half) ? 1.0 : 2.0));
-          const float cx = static_cast<float>(sq * std::cos(phi)), cy = static_cast<float>(sq * std::sin(phi)),
-                      cz = static_cast<float>(mu);
-          m.m0.add_scaled(l, w);
-          m.xx.add_scaled(l, w * cx * cx);
-          m.yy.add_scaled(l, w * cy * cy);
-          m.zz.add_scaled(l, w * cz * cz);
-          m.xz.add_scaled(l, w * cx * cz);
-          if (mu > 0.0) e.add_scaled(l, w * cz);  // upward hemisphere: E = integral L mu dw
-        }
-      }
+      for_each_ray(g, [&](int q, int k, double mu, double sq, double phi, double nu) {
+        const std::size_t ray = static_cast<std::size_t>(q) * (half + 1) + k;
+        const FloatSpectrum l = traced ? rays_.read((*traced)[node].rays[ray], (*traced)[node].nodes, sources)
+                                       : rays_.integrate(r, mu, mu_s, nu, 1e30, sources, true).inscatter;
+        L[ray] = l;
+        // The pair +-phi (once for 0 and pi): moments of w w^T L, the y-moments cancel.
+        const float w = static_cast<float>(zq.w[q] * ((k == 0 || k == half) ? 1.0 : 2.0));
+        const float cx = static_cast<float>(sq * std::cos(phi)), cy = static_cast<float>(sq * std::sin(phi)),
+                    cz = static_cast<float>(mu);
+        m.m0.add_scaled(l, w);
+        m.xx.add_scaled(l, w * cx * cx);
+        m.yy.add_scaled(l, w * cy * cy);
+        m.zz.add_scaled(l, w * cz * cz);
+        m.xz.add_scaled(l, w * cx * cz);
+        if (mu > 0.0) e.add_scaled(l, w * cz);  // upward hemisphere: E = integral L mu dw
+      });
       t.moments[node] = m;
       t.sky_irradiance[node] = e;
       // Aerosol convolution A_M[o][l] = sum_q sum_k K2[o][q][l][k] L[q][k], stored as A_M / S(nu_ol),
