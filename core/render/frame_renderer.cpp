@@ -48,6 +48,7 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   const glm::vec3 fx(frame.x), fy(frame.y), fz(frame.z);
   ViewBatch sky, object;
   int sky_pixel[ViewBatch::kCapacity], object_pixel[ViewBatch::kCapacity];
+  glm::vec3 object_direction[ViewBatch::kCapacity];  // world directions, for the hit points
   static_assert(kTile * kTile <= ViewBatch::kCapacity, "a tile must fit one batch");
   for (int y = y0; y < y1; ++y) {
     for (int x = x0; x < x1; ++x) {
@@ -60,6 +61,7 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
         sky.push(vx, vy, vz, 0.0f);
       } else {
         object_pixel[object.count] = static_cast<int>(p);
+        object_direction[object.count] = d;
         object.push(vx, vy, vz, t_[p]);
       }
     }
@@ -79,8 +81,7 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   model.segment_batch(object, transmittance, radiance);
   for (int i = 0; i < object.count; ++i) {
     const std::size_t p = static_cast<std::size_t>(object_pixel[i]);
-    const int x = static_cast<int>(p % static_cast<std::size_t>(width_)), y = static_cast<int>(p / static_cast<std::size_t>(width_));
-    const glm::dvec3 d(directions(x, y));
+    const glm::dvec3 d(object_direction[i]);
     const glm::dvec3 hit = origin + static_cast<double>(t_[p]) * d;
     SurfacePoint s;
     s.position_world = hit;
