@@ -91,7 +91,12 @@ OpticalLengths4 spherical_optical_lengths(float ground_radius_m, float r0_m, Flo
     const Float4 q = x * (x + two_r0_mu);
     const Float4 z_b = max(zero, Float4(z0) + q / (sqrt(max(zero, q + r0_sq)) + r0));
     const Float4 aR = (z_b - z_a) * inv_H_R, aM = (z_b - z_a) * inv_H_M;
-    const Float4 xR = fast_exp(-aR), xM = fast_exp(-aM);
+    // e^-a serves the next piece's start density and the quotient form of mean_of_exp. On the last
+    // piece there is no next piece, and where every lane takes the series (a short near-level
+    // piece: most terrain pixels) nothing reads it: no exp then (the answer's bits are the same).
+    const bool last = i == pieces;
+    const Float4 xR = last && all(abs(aR) < Float4(0.1f)) ? zero : fast_exp(-aR);
+    const Float4 xM = last && all(abs(aM) < Float4(0.1f)) ? zero : fast_exp(-aM);
     out.rayleigh_m = out.rayleigh_m + select(active, L * eR_a * mean_of_exp(aR, xR), zero);
     out.mie_m = out.mie_m + select(active, L * eM_a * mean_of_exp(aM, xM), zero);
     z_a = z_b;
