@@ -23,6 +23,20 @@ target_compile_options(skyrender_warnings INTERFACE -Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(skyrender_warnings INTERFACE -Wno-restrict)
 endif()
+# The models' per-pixel kernels run on eight float lanes with AVX2 (FloatV = Float8,
+# core/common/float_lanes.h), on four with SSE2 otherwise; the answers are the same bits either way.
+# On by default when the build machine has AVX2 (the binary is then for machines that have it: the
+# CLI refuses to start on one that does not). Only the kernels' sources get -mavx2
+# (SKYRENDER_KERNEL_OPTIONS): the whole program with -mavx2 shaded 10-15 % slower in measurement
+# (docs/performance.md), the double-precision lighting code being worse for it.
+include(CheckCXXSourceRuns)
+check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" SKYRENDER_HOST_HAS_AVX2)
+option(SKYRENDER_AVX2 "Eight-lane AVX2 model kernels (default: on if the build machine has AVX2)" ${SKYRENDER_HOST_HAS_AVX2})
+set(SKYRENDER_KERNEL_OPTIONS "")
+if(SKYRENDER_AVX2)
+  set(SKYRENDER_KERNEL_OPTIONS -mavx2)
+endif()
+
 if(SKYRENDER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

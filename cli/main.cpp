@@ -17,6 +17,15 @@
 namespace sr = skyrender;
 
 int main(int argc, char** argv) {
+#if defined(SKYRENDER_KERNELS_AVX2)
+  // The models' kernels were built for AVX2 (CMake SKYRENDER_AVX2, on where the build machine has
+  // it): on a CPU without it they would die of an illegal instruction mid-frame. Say so instead.
+  if (!__builtin_cpu_supports("avx2")) {
+    std::fprintf(stderr, "skyrender: this build's model kernels need AVX2, which this CPU lacks (rebuild with "
+                         "cmake -DSKYRENDER_AVX2=OFF)\n");
+    return 3;
+  }
+#endif
   CLI::App app{"skyrender: batch renderer of daylight skies and aerial perspective for flight simulation.\n"
                "Models: reference, thesis, hoffman-preetham, nielsen, preetham, none (see README)."};
   app.set_version_flag("--version", std::string("skyrender ") + SKYRENDER_VERSION);

@@ -16,8 +16,11 @@ if [[ "${1:-}" == "--with-slow" ]]; then
   shift
 fi
 start=$(date +%s)
-# SKYRENDER_CMAKE_ARGS: extra configure arguments (e.g. a compiler).
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYRENDER_SANITIZE=ON -DSKYRENDER_BENCHMARKS=OFF ${SKYRENDER_CMAKE_ARGS:-}
+# SKYRENDER_CMAKE_ARGS: extra configure arguments (e.g. a compiler). The models' kernels are built
+# four-lane (SSE2, SKYRENDER_AVX2=OFF) here, so that between this suite and the Release one (eight
+# lanes where the machine has AVX2) both lane widths are tested.
+cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYRENDER_SANITIZE=ON -DSKYRENDER_BENCHMARKS=OFF \
+  -DSKYRENDER_AVX2=OFF ${SKYRENDER_CMAKE_ARGS:-}
 cmake --build "$build" -j "$jobs"
 built=$(date +%s)
 # detect_leaks: the tests own every allocation; halt_on_error: a report fails the test.

@@ -5,7 +5,7 @@
 //   atan on [0, 1]: odd minimax polynomial of degree 11, |error| <= 1e-5 rad; atan2 by octant.
 #include <cmath>
 
-#include "core/common/float4.h"
+#include "core/common/float_lanes.h"
 
 namespace skyrender {
 
@@ -32,32 +32,34 @@ inline double fast_abs_atan2(double y, double x) {
   return t;
 }
 
-// The same two on four lanes in float (the renderer's batch path): float's 6e-8 relative rounding
+// The same two on four or eight lanes in float (the renderer's batch path): float's 6e-8 relative rounding
 // adds ~1e-7 rad to the polynomials' own error, against texels 1.4 deg = 0.024 rad wide.
-inline Float4 fast_acos(Float4 x) {
-  const Float4 a = min(abs(x), Float4(1.0f));
-  const Float4 p =
-      Float4(1.5707963050f) +
-      a * (Float4(-0.2145988016f) +
-           a * (Float4(0.0889789874f) +
-                a * (Float4(-0.0501743046f) +
-                     a * (Float4(0.0308918810f) + a * (Float4(-0.0170881256f) + a * (Float4(0.0066700901f) + a * Float4(-0.0012624911f)))))));
-  const Float4 r = sqrt(Float4(1.0f) - a) * p;
-  return select(x < Float4(0.0f), Float4(3.14159265f) - r, r);
+template <FloatVector V>
+inline V fast_acos(V x) {
+  const V a = min(abs(x), V(1.0f));
+  const V p =
+      V(1.5707963050f) +
+      a * (V(-0.2145988016f) +
+           a * (V(0.0889789874f) +
+                a * (V(-0.0501743046f) +
+                     a * (V(0.0308918810f) + a * (V(-0.0170881256f) + a * (V(0.0066700901f) + a * V(-0.0012624911f)))))));
+  const V r = sqrt(V(1.0f) - a) * p;
+  return select(x < V(0.0f), V(3.14159265f) - r, r);
 }
 
-inline Float4 fast_abs_atan2(Float4 y, Float4 x) {
-  const Float4 ay = abs(y), ax = abs(x);
-  const Float4 y_larger = ay > ax;
-  const Float4 hi = select(y_larger, ay, ax), lo = select(y_larger, ax, ay);
-  const Float4 nonzero = hi > Float4(0.0f);
-  const Float4 r = lo / select(nonzero, hi, Float4(1.0f)), r2 = r * r;
-  Float4 t = r * (Float4(0.99997726f) +
-                  r2 * (Float4(-0.33262347f) +
-                        r2 * (Float4(0.19354346f) + r2 * (Float4(-0.11643287f) + r2 * (Float4(0.05265332f) + r2 * Float4(-0.01172120f))))));
-  t = select(y_larger, Float4(1.57079633f) - t, t);
-  t = select(x < Float4(0.0f), Float4(3.14159265f) - t, t);
-  return select(nonzero, t, Float4(0.0f));
+template <FloatVector V>
+inline V fast_abs_atan2(V y, V x) {
+  const V ay = abs(y), ax = abs(x);
+  const V y_larger = ay > ax;
+  const V hi = select(y_larger, ay, ax), lo = select(y_larger, ax, ay);
+  const V nonzero = hi > V(0.0f);
+  const V r = lo / select(nonzero, hi, V(1.0f)), r2 = r * r;
+  V t = r * (V(0.99997726f) +
+                  r2 * (V(-0.33262347f) +
+                        r2 * (V(0.19354346f) + r2 * (V(-0.11643287f) + r2 * (V(0.05265332f) + r2 * V(-0.01172120f))))));
+  t = select(y_larger, V(1.57079633f) - t, t);
+  t = select(x < V(0.0f), V(3.14159265f) - t, t);
+  return select(nonzero, t, V(0.0f));
 }
 
 }  // namespace skyrender

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/common/float4.h"
+#include "core/common/float_lanes.h"
 
 namespace skyrender {
 
@@ -28,20 +28,21 @@ inline float fast_exp(float x) {
   return p * scale;
 }
 
-// fast_exp on four lanes: the same operations in the same order, so every lane's bits equal
-// fast_exp's (tested); out-of-range lanes are computed on a clamped argument and then replaced.
-inline Float4 fast_exp(Float4 x) {
-  const Float4 in_range = x >= Float4(-87.0f);  // false for NaN too -> 0
-  const Float4 xc = max(min(x, Float4(88.0f)), Float4(-87.0f));
-  const Float4 t = xc * Float4(1.44269504f);
-  const Float4 n = (t + Float4(12582912.0f)) - Float4(12582912.0f);
-  const Float4 g = (xc - n * Float4(0.693145752f)) - n * Float4(1.42860682e-6f);
-  const Float4 p =
-      Float4(1.0f) +
-      g * (Float4(1.0f) +
-           g * (Float4(0.5f) +
-                g * (Float4(1.0f / 6.0f) + g * (Float4(1.0f / 24.0f) + g * (Float4(1.0f / 120.0f) + g * Float4(1.0f / 720.0f))))));
-  return select(in_range, p * exp2_of_integer(n), Float4(0.0f));
+// fast_exp on four or eight lanes: the same operations in the same order, so every lane's bits
+// equal fast_exp's (tested); out-of-range lanes are computed on a clamped argument and then replaced.
+template <FloatVector V>
+inline V fast_exp(V x) {
+  const V in_range = x >= V(-87.0f);  // false for NaN too -> 0
+  const V xc = max(min(x, V(88.0f)), V(-87.0f));
+  const V t = xc * V(1.44269504f);
+  const V n = (t + V(12582912.0f)) - V(12582912.0f);
+  const V g = (xc - n * V(0.693145752f)) - n * V(1.42860682e-6f);
+  const V p =
+      V(1.0f) +
+      g * (V(1.0f) +
+           g * (V(0.5f) +
+                g * (V(1.0f / 6.0f) + g * (V(1.0f / 24.0f) + g * (V(1.0f / 120.0f) + g * V(1.0f / 720.0f))))));
+  return select(in_range, p * exp2_of_integer(n), V(0.0f));
 }
 
 }  // namespace skyrender

@@ -22,6 +22,7 @@ namespace skyrender {
 #if defined(__SSE2__)
 
 struct Float4 {
+  static constexpr int kLanes = 4;
   __m128 v;
 
   Float4() = default;
@@ -73,6 +74,7 @@ inline Float4 exp2_of_integer(Float4 n) {
 #else
 
 struct Float4 {
+  static constexpr int kLanes = 4;
   float v[4];
 
   Float4() = default;

@@ -14,3 +14,6 @@ add_library(sr_models STATIC
   nielsen_model.cpp
 )
 target_link_libraries(sr_models PUBLIC sr_spectral sr_common glm::glm PRIVATE skyrender_warnings)
+# The per-pixel batch kernels: AVX2 where the build has it (top CMakeLists.txt, SKYRENDER_AVX2).
+target_compile_options(sr_models PRIVATE ${SKYRENDER_KERNEL_OPTIONS})
+target_compile_definitions(sr_models PUBLIC $<$<BOOL:${SKYRENDER_AVX2}>:SKYRENDER_KERNELS_AVX2=1>)

@@ -13,8 +13,8 @@
 //                               when the conditions changed; never per pixel.
 // Questions 1 and 2 also come in batch form (sky_radiance_batch, segment_batch): the renderer asks
 // for one tile's sky pixels, or its object pixels, at a time, in float, so that a model's per-pixel
-// work runs on four lanes at once (core/common/float4.h) instead of one virtual call per pixel in
-// double. The batch answers agree with the per-direction ones to float precision (tested per model).
+// work runs on four or eight lanes at once (FloatV, core/common/float_lanes.h) instead of one
+// virtual call per pixel in double. The batch answers agree with the per-direction ones to float precision (tested per model).
 //
 // Directions are unit vectors in the *sun frame* of the observer: +z the local zenith, +x the
 // horizontal direction of the sun's azimuth, +y = z cross x. The sun is at
@@ -31,6 +31,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/atmosphere/atmosphere_parameters.h"
+#include "core/common/float_lanes.h"
 #include "core/common/rgb.h"
 #include "core/spectral/spectrum.h"
 
@@ -58,22 +59,22 @@ struct SegmentSpectrum {
 
 // A batch of view rays: up to kCapacity unit directions in the sun frame and, for segment
 // questions, their lengths (m), in float (the pixel is stored in float), as a structure of arrays
-// so that a model can read four neighbouring lanes as one vector. `count` lanes are used; pad()
-// copies the last used lane into the rest of the last group of four, so a four-lane loop over
-// padded_count() lanes never reads garbage (its answers there are simply not used).
+// so that a model can read neighbouring lanes as one vector. `count` lanes are used; pad() copies
+// the last used lane into the rest of the last group of kMaxFloatLanes (8), so a loop of four- or
+// eight-lane steps over padded_count() lanes never reads garbage (its answers there are not used).
 struct ViewBatch {
   static constexpr int kCapacity = 256;  // one 16 x 16 tile of the renderer
   int count = 0;
-  alignas(16) float x[kCapacity];
-  alignas(16) float y[kCapacity];
-  alignas(16) float z[kCapacity];
-  alignas(16) float length_m[kCapacity];
+  alignas(32) float x[kCapacity];
+  alignas(32) float y[kCapacity];
+  alignas(32) float z[kCapacity];
+  alignas(32) float length_m[kCapacity];
 
   void push(float x_, float y_, float z_, float length_m_) {
     x[count] = x_, y[count] = y_, z[count] = z_, length_m[count] = length_m_;
     ++count;
   }
-  int padded_count() const { return (count + 3) & ~3; }
+  int padded_count() const { return (count + kMaxFloatLanes - 1) & ~(kMaxFloatLanes - 1); }
   void pad() {
     if (count == 0) return;
     for (int i = count; i < padded_count(); ++i)
@@ -83,9 +84,9 @@ struct ViewBatch {
 
 // One Rgb per lane of a ViewBatch, structure of arrays.
 struct RgbBatch {
-  alignas(16) float r[ViewBatch::kCapacity];
-  alignas(16) float g[ViewBatch::kCapacity];
-  alignas(16) float b[ViewBatch::kCapacity];
+  alignas(32) float r[ViewBatch::kCapacity];
+  alignas(32) float g[ViewBatch::kCapacity];
+  alignas(32) float b[ViewBatch::kCapacity];
 
   Rgb at(int i) const { return {r[i], g[i], b[i]}; }
   void set(int i, Rgb c) { r[i] = c.r, g[i] = c.g, b[i] = c.b; }
@@ -116,7 +117,7 @@ class AtmosphereModel {
 
   // The batch forms, lanes [0, views.count) (a model may also fill the padding lanes). The defaults
   // ask the per-direction forms lane by lane, in double; the analytic models and the thesis model
-  // override them with four-lane float code.
+  // override them with FloatV code (four or eight lanes).
   virtual void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const {
     for (int i = 0; i < views.count; ++i) radiance.set(i, sky_radiance(glm::dvec3(views.x[i], views.y[i], views.z[i])));
   }

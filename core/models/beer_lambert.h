@@ -42,27 +42,30 @@ inline ExtinctionF fast_beer_lambert(float tau) {
   return {t, 1.0f - t};
 }
 
-// fast_beer_lambert on four lanes, lane for lane the same bits (tested): both branches are
+// fast_beer_lambert on four or eight lanes, lane for lane the same bits (tested): both branches are
 // computed and the lane's own is selected.
-struct ExtinctionF4 {
-  Float4 transmittance;
-  Float4 scattered;
+template <FloatVector V>
+struct ExtinctionLanes {
+  V transmittance;
+  V scattered;
 };
+using ExtinctionF4 = ExtinctionLanes<Float4>;
 
-inline ExtinctionF4 fast_beer_lambert(Float4 tau) {
-  const Float4 positive = tau > Float4(0.0f);  // false for NaN: no depth
-  const Float4 small = tau < Float4(1e-2f);
-  Float4 transmittance, scattered;
+template <FloatVector V>
+inline ExtinctionLanes<V> fast_beer_lambert(V tau) {
+  const V positive = tau > V(0.0f);  // false for NaN: no depth
+  const V small = tau < V(1e-2f);
+  V transmittance, scattered;
   if (!any(small)) {  // the usual case of a long path: only the exponential
     transmittance = fast_exp(-tau);
-    scattered = Float4(1.0f) - transmittance;
+    scattered = V(1.0f) - transmittance;
   } else {
-    const Float4 c = tau * (Float4(1.0f) - tau * (Float4(0.5f) - tau * (Float4(1.0f / 6.0f) - tau * Float4(1.0f / 24.0f))));
-    const Float4 t = all(small) ? Float4(0.0f) : fast_exp(-tau);
-    transmittance = select(small, Float4(1.0f) - c, t);
-    scattered = select(small, c, Float4(1.0f) - t);
+    const V c = tau * (V(1.0f) - tau * (V(0.5f) - tau * (V(1.0f / 6.0f) - tau * V(1.0f / 24.0f))));
+    const V t = all(small) ? V(0.0f) : fast_exp(-tau);
+    transmittance = select(small, V(1.0f) - c, t);
+    scattered = select(small, c, V(1.0f) - t);
   }
-  return {select(positive, transmittance, Float4(1.0f)), select(positive, scattered, Float4(0.0f))};
+  return {select(positive, transmittance, V(1.0f)), select(positive, scattered, V(0.0f))};
 }
 
 }  // namespace skyrender

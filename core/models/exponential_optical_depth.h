@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/common/fast_exp.h"
-#include "core/common/float4.h"
+#include "core/common/float_lanes.h"
 
 namespace skyrender {
 
@@ -29,18 +29,19 @@ inline double equivalent_path_linear_m(double s_m, double z0_m, double z1_m, dou
   return s_m * std::exp(-z0_m / H_m) * exponential_path_factor((z1_m - z0_m) / H_m);
 }
 
-// The same factor (1 - e^-a) / a on four lanes in float (a model's batch path): the series to a^5
+// The same factor (1 - e^-a) / a on four or eight lanes in float (a model's batch path): the series to a^5
 // for |a| < 0.1 (truncation < a^6/5040 = 2e-10), since float's 1 - e^-a would keep only
 // 7 + log10|a| digits there; the quotient with fast_exp above (cancellation < 1e-6 relative).
 // a is clamped to >= -60 as in the double form.
-inline Float4 exponential_path_factor(Float4 a) {
-  a = max(a, Float4(-60.0f));
-  const Float4 small = abs(a) < Float4(0.1f);
-  const Float4 series =
-      Float4(1.0f) +
-      a * (Float4(-0.5f) + a * (Float4(1.0f / 6.0f) + a * (Float4(-1.0f / 24.0f) + a * (Float4(1.0f / 120.0f) + a * Float4(-1.0f / 720.0f)))));
+template <FloatVector V>
+inline V exponential_path_factor(V a) {
+  a = max(a, V(-60.0f));
+  const V small = abs(a) < V(0.1f);
+  const V series =
+      V(1.0f) +
+      a * (V(-0.5f) + a * (V(1.0f / 6.0f) + a * (V(-1.0f / 24.0f) + a * (V(1.0f / 120.0f) + a * V(-1.0f / 720.0f)))));
   if (all(small)) return series;
-  return select(small, series, (Float4(1.0f) - fast_exp(-a)) / select(small, Float4(1.0f), a));
+  return select(small, series, (V(1.0f) - fast_exp(-a)) / select(small, V(1.0f), a));
 }
 
 }  // namespace skyrender

@@ -126,33 +126,33 @@ class HoffmanPreethamModel final : public AtmosphereModel {
   }
 
   void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
-    const Float4 ground[3] = {Float4(static_cast<float>(ground_rgb_[0])), Float4(static_cast<float>(ground_rgb_[1])),
-                              Float4(static_cast<float>(ground_rgb_[2]))};
-    for (int i = 0; i < views.padded_count(); i += 4) {
-      const Float4 mu = Float4::load(views.z + i);
-      const Float4 below = mu < Float4(mu_horizon_f_);
+    const FloatV ground[3] = {FloatV(static_cast<float>(ground_rgb_[0])), FloatV(static_cast<float>(ground_rgb_[1])),
+                              FloatV(static_cast<float>(ground_rgb_[2]))};
+    for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
+      const FloatV mu = FloatV::load(views.z + i);
+      const FloatV below = mu < FloatV(mu_horizon_f_);
       // Above the geometric horizon: the dome at mu clamped to >= 0.
-      const Float4 m = max(mu, Float4(0.0f));
-      const Float4 R_m = Float4(dome_R_) * m;
-      const Float4 s_dome = Float4(dome_c_) / (R_m + sqrt(R_m * R_m + Float4(dome_c_)));
+      const FloatV m = max(mu, FloatV(0.0f));
+      const FloatV R_m = FloatV(dome_R_) * m;
+      const FloatV s_dome = FloatV(dome_c_) / (R_m + sqrt(R_m * R_m + FloatV(dome_c_)));
       // Below it: the ground from the observer; a grazing view (negative discriminant by rounding)
       // takes the tangent point -r mu.
-      const Float4 r_mu = Float4(observer_r_) * mu;
-      const Float4 disc = r_mu * r_mu - Float4(observer_c_);
-      const Float4 s_ground = select(disc > Float4(0.0f), Float4(observer_c_) / (sqrt(max(disc, Float4(0.0f))) - r_mu), -r_mu);
-      const Float4 s = select(below, max(s_ground, Float4(0.0f)), s_dome);
-      Float4 t[3], l[3];
-      scatter(Float4::load(views.x + i), mu, s, t, l);
-      (select(below, ground[0] * t[0], Float4(0.0f)) + l[0]).store(radiance.r + i);
-      (select(below, ground[1] * t[1], Float4(0.0f)) + l[1]).store(radiance.g + i);
-      (select(below, ground[2] * t[2], Float4(0.0f)) + l[2]).store(radiance.b + i);
+      const FloatV r_mu = FloatV(observer_r_) * mu;
+      const FloatV disc = r_mu * r_mu - FloatV(observer_c_);
+      const FloatV s_ground = select(disc > FloatV(0.0f), FloatV(observer_c_) / (sqrt(max(disc, FloatV(0.0f))) - r_mu), -r_mu);
+      const FloatV s = select(below, max(s_ground, FloatV(0.0f)), s_dome);
+      FloatV t[3], l[3];
+      scatter(FloatV::load(views.x + i), mu, s, t, l);
+      (select(below, ground[0] * t[0], FloatV(0.0f)) + l[0]).store(radiance.r + i);
+      (select(below, ground[1] * t[1], FloatV(0.0f)) + l[1]).store(radiance.g + i);
+      (select(below, ground[2] * t[2], FloatV(0.0f)) + l[2]).store(radiance.b + i);
     }
   }
 
   void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
-    for (int i = 0; i < views.padded_count(); i += 4) {
-      Float4 t[3], l[3];
-      scatter(Float4::load(views.x + i), Float4::load(views.z + i), max(Float4::load(views.length_m + i), Float4(0.0f)), t, l);
+    for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
+      FloatV t[3], l[3];
+      scatter(FloatV::load(views.x + i), FloatV::load(views.z + i), max(FloatV::load(views.length_m + i), FloatV(0.0f)), t, l);
       t[0].store(transmittance.r + i), t[1].store(transmittance.g + i), t[2].store(transmittance.b + i);
       l[0].store(inscatter.r + i), l[1].store(inscatter.g + i), l[2].store(inscatter.b + i);
     }
@@ -188,16 +188,16 @@ class HoffmanPreethamModel final : public AtmosphereModel {
     return -r * mu - std::sqrt(disc);
   }
 
-  // Fex and Lin (the file's equations) on four lanes: views with sun-frame x and z (the sun has no
+  // Fex and Lin (the file's equations) on the lanes of FloatV: views with sun-frame x and z (the sun has no
   // y), path lengths s_m >= 0.
-  void scatter(Float4 view_x, Float4 view_z, Float4 s_m, Float4 (&fex)[3], Float4 (&lin)[3]) const {
-    const Float4 cos_theta = view_x * Float4(static_cast<float>(sun_dir_.x)) + view_z * Float4(static_cast<float>(sun_dir_.z));
-    const Float4 pR = rayleigh_phase_per_sr(cos_theta);
-    const Float4 pM = henyey_greenstein_phase_per_sr(cos_theta, static_cast<float>(params_.aerosol_g));
+  void scatter(FloatV view_x, FloatV view_z, FloatV s_m, FloatV (&fex)[3], FloatV (&lin)[3]) const {
+    const FloatV cos_theta = view_x * FloatV(static_cast<float>(sun_dir_.x)) + view_z * FloatV(static_cast<float>(sun_dir_.z));
+    const FloatV pR = rayleigh_phase_per_sr(cos_theta);
+    const FloatV pM = henyey_greenstein_phase_per_sr(cos_theta, static_cast<float>(params_.aerosol_g));
     for (std::size_t c = 0; c < kRgbChannels; ++c) {
-      const ExtinctionF4 e = fast_beer_lambert(Float4(beta_ext_f_[c]) * s_m);
+      const ExtinctionLanes<FloatV> e = fast_beer_lambert(FloatV(beta_ext_f_[c]) * s_m);
       fex[c] = e.transmittance;
-      lin[c] = (Float4(rayleigh_weight_[c]) * pR + Float4(mie_weight_[c]) * pM) * e.scattered;
+      lin[c] = (FloatV(rayleigh_weight_[c]) * pR + FloatV(mie_weight_[c]) * pM) * e.scattered;
     }
   }
 

@@ -146,42 +146,42 @@ class NielsenModel final : public AtmosphereModel {
   }
 
   void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
-    const Float4 one(1.0f), mu_h(static_cast<float>(mu_horizon_));
-    for (int i = 0; i < views.padded_count(); i += 4) {
-      const Float4 mu = max(min(Float4::load(views.z + i), one), Float4(-1.0f));
-      const Float4 above = mu >= mu_h;
+    const FloatV one(1.0f), mu_h(static_cast<float>(mu_horizon_));
+    for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
+      const FloatV mu = max(min(FloatV::load(views.z + i), one), FloatV(-1.0f));
+      const FloatV above = mu >= mu_h;
       // The table coordinate of sky_radiance(), then each lane's two nodes.
-      const Float4 x = sqrt(max(select(above, (mu - mu_h) / (one - mu_h), (mu_h - mu) / (mu_h + one)), Float4(0.0f)));
-      const Float4 f = min(x, one) * Float4(kTableNodes - 1.0f);
-      alignas(16) float fs[4], sR[4], sM[4], up[4];
+      const FloatV x = sqrt(max(select(above, (mu - mu_h) / (one - mu_h), (mu_h - mu) / (mu_h + one)), FloatV(0.0f)));
+      const FloatV f = min(x, one) * FloatV(kTableNodes - 1.0f);
+      alignas(32) float fs[FloatV::kLanes], sR[FloatV::kLanes], sM[FloatV::kLanes], up[FloatV::kLanes];
       f.store(fs);
       above.store(up);
-      for (int k = 0; k < 4; ++k) {
+      for (int k = 0; k < FloatV::kLanes; ++k) {
         const auto& t = std::bit_cast<std::uint32_t>(up[k]) ? sky_table_f_ : ground_table_f_;
         const int j = std::min(kTableNodes - 2, static_cast<int>(fs[k]));
         const float w = fs[k] - static_cast<float>(j);
         sR[k] = t[j][0] + w * (t[j + 1][0] - t[j][0]);
         sM[k] = t[j][1] + w * (t[j + 1][1] - t[j][1]);
       }
-      Float4 fex[3], lin[3];
-      scatter(Float4::load(views.x + i), Float4::load(views.z + i), {Float4::load(sR), Float4::load(sM)}, fex, lin);
+      FloatV fex[3], lin[3];
+      scatter(FloatV::load(views.x + i), FloatV::load(views.z + i), {FloatV::load(sR), FloatV::load(sM)}, fex, lin);
       float* out[3] = {radiance.r + i, radiance.g + i, radiance.b + i};
       for (std::size_t c = 0; c < kRgbChannels; ++c)
-        (select(above, Float4(0.0f), Float4(static_cast<float>(ground_rgb_[c])) * fex[c]) + lin[c]).store(out[c]);
+        (select(above, FloatV(0.0f), FloatV(static_cast<float>(ground_rgb_[c])) * fex[c]) + lin[c]).store(out[c]);
     }
   }
 
   void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
-    for (int i = 0; i < views.padded_count(); i += 4) {
-      const Float4 mu = max(min(Float4::load(views.z + i), Float4(1.0f)), Float4(-1.0f));
-      const Float4 d = min(max(Float4::load(views.length_m + i), Float4(0.0f)), Float4(static_cast<float>(kLongestPath_m)));
-      const OpticalLengths4 s = spherical_optical_lengths(
+    for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
+      const FloatV mu = max(min(FloatV::load(views.z + i), FloatV(1.0f)), FloatV(-1.0f));
+      const FloatV d = min(max(FloatV::load(views.length_m + i), FloatV(0.0f)), FloatV(static_cast<float>(kLongestPath_m)));
+      const OpticalLengthsV s = spherical_optical_lengths(
           static_cast<float>(params_.ground_radius_m), static_cast<float>(r0_m_), mu, d,
           static_cast<float>(params_.rayleigh_scale_height_m), static_cast<float>(params_.aerosol_scale_height_m),
           static_cast<float>(kSegmentPiece_m), kSegmentMaxPieces, static_cast<float>(density_R_at_observer_),
           static_cast<float>(density_M_at_observer_));
-      Float4 fex[3], lin[3];
-      scatter(Float4::load(views.x + i), Float4::load(views.z + i), s, fex, lin);
+      FloatV fex[3], lin[3];
+      scatter(FloatV::load(views.x + i), FloatV::load(views.z + i), s, fex, lin);
       fex[0].store(transmittance.r + i), fex[1].store(transmittance.g + i), fex[2].store(transmittance.b + i);
       lin[0].store(inscatter.r + i), lin[1].store(inscatter.g + i), lin[2].store(inscatter.b + i);
     }
@@ -236,15 +236,15 @@ class NielsenModel final : public AtmosphereModel {
     return SegmentLight{Rgb{fex[0], fex[1], fex[2]}, Rgb{lin[0], lin[1], lin[2]}};
   }
 
-  // scatter() on four lanes in float.
-  void scatter(Float4 view_x, Float4 view_z, const OpticalLengths4& s, Float4 (&fex)[3], Float4 (&lin)[3]) const {
-    const Float4 cos_t = view_x * Float4(static_cast<float>(sun_dir_.x)) + view_z * Float4(static_cast<float>(sun_dir_.z));
-    const Float4 pR = Float4(static_cast<float>(3.0 / (14.0 * kPi))) * (Float4(1.0f) + Float4(0.5f) * cos_t * cos_t);
-    const Float4 pM = henyey_greenstein_phase_per_sr(cos_t, static_cast<float>(params_.aerosol_g));
+  // scatter() on the lanes of FloatV in float.
+  void scatter(FloatV view_x, FloatV view_z, const OpticalLengthsV& s, FloatV (&fex)[3], FloatV (&lin)[3]) const {
+    const FloatV cos_t = view_x * FloatV(static_cast<float>(sun_dir_.x)) + view_z * FloatV(static_cast<float>(sun_dir_.z));
+    const FloatV pR = FloatV(static_cast<float>(3.0 / (14.0 * kPi))) * (FloatV(1.0f) + FloatV(0.5f) * cos_t * cos_t);
+    const FloatV pM = henyey_greenstein_phase_per_sr(cos_t, static_cast<float>(params_.aerosol_g));
     for (std::size_t c = 0; c < kRgbChannels; ++c) {
-      const ExtinctionF4 e = fast_beer_lambert(Float4(beta_R_f_[c]) * s.rayleigh_m + Float4(beta_M_f_[c]) * s.mie_m);
+      const ExtinctionLanes<FloatV> e = fast_beer_lambert(FloatV(beta_R_f_[c]) * s.rayleigh_m + FloatV(beta_M_f_[c]) * s.mie_m);
       fex[c] = e.transmittance;
-      lin[c] = (Float4(rayleigh_weight_[c]) * pR + Float4(mie_weight_[c]) * pM) * e.scattered;
+      lin[c] = (FloatV(rayleigh_weight_[c]) * pR + FloatV(mie_weight_[c]) * pM) * e.scattered;
     }
   }
 

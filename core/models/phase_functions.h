@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "core/common/earth.h"
-#include "core/common/float4.h"
+#include "core/common/float_lanes.h"
 
 namespace skyrender {
 
@@ -24,13 +24,15 @@ inline double henyey_greenstein_phase_per_sr(double cos_theta, double g) {
   return (1.0 - g * g) / (4.0 * earth::kPi * base * std::sqrt(base));
 }
 
-// The same two on four lanes in float, for the models' batch paths.
-inline Float4 rayleigh_phase_per_sr(Float4 cos_theta) {
-  return Float4(static_cast<float>(3.0 / (16.0 * earth::kPi))) * (Float4(1.0f) + cos_theta * cos_theta);
+// The same two on four or eight lanes in float, for the models' batch paths.
+template <FloatVector V>
+inline V rayleigh_phase_per_sr(V cos_theta) {
+  return V(static_cast<float>(3.0 / (16.0 * earth::kPi))) * (V(1.0f) + cos_theta * cos_theta);
 }
-inline Float4 henyey_greenstein_phase_per_sr(Float4 cos_theta, float g) {
-  const Float4 base = max(Float4(1e-12f), Float4(1.0f + g * g) - Float4(2.0f * g) * cos_theta);
-  return Float4(static_cast<float>((1.0 - static_cast<double>(g) * g) / (4.0 * earth::kPi))) / (base * sqrt(base));
+template <FloatVector V>
+inline V henyey_greenstein_phase_per_sr(V cos_theta, float g) {
+  const V base = max(V(1e-12f), V(1.0f + g * g) - V(2.0f * g) * cos_theta);
+  return V(static_cast<float>((1.0 - static_cast<double>(g) * g) / (4.0 * earth::kPi))) / (base * sqrt(base));
 }
 
 }  // namespace skyrender

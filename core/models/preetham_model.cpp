@@ -177,41 +177,41 @@ class PreethamModel final : public AtmosphereModel {
   }
 
   void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
-    const Float4 mu_h(static_cast<float>(mu_horizon_));
-    for (int i = 0; i < views.padded_count(); i += 4) {
-      const Float4 x = Float4::load(views.x + i), z = Float4::load(views.z + i);
+    const FloatV mu_h(static_cast<float>(mu_horizon_));
+    for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
+      const FloatV x = FloatV::load(views.x + i), z = FloatV::load(views.z + i);
       perez_sky(x, z, radiance.r + i, radiance.g + i, radiance.b + i);
       // Below the geometric horizon (the ground; rare in a frame, whose ground pixels are objects):
       // the per-direction form, lane by lane.
-      const Float4 below = z < mu_h;
+      const FloatV below = z < mu_h;
       if (!any(below)) continue;
-      for (int k = 0; k < 4; ++k)
+      for (int k = 0; k < FloatV::kLanes; ++k)
         if (views.z[i + k] < static_cast<float>(mu_horizon_))
           radiance.set(i + k, sky_radiance(glm::dvec3(views.x[i + k], views.y[i + k], views.z[i + k])));
     }
   }
 
   void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
-    const Float4 zero(0.0f);
-    for (int i = 0; i < views.padded_count(); i += 4) {
-      const Float4 x = Float4::load(views.x + i), z = Float4::load(views.z + i);
-      const Float4 s = min(max(Float4::load(views.length_m + i), zero), Float4(1e7f));
+    const FloatV zero(0.0f);
+    for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
+      const FloatV x = FloatV::load(views.x + i), z = FloatV::load(views.z + i);
+      const FloatV s = min(max(FloatV::load(views.length_m + i), zero), FloatV(1e7f));
       // segment()'s flat-Earth paths (finite: exponential_path_factor is bounded).
-      const Float4 climb = s * z;
-      const Float4 sR = s * Float4(density_R_f_) * exponential_path_factor(climb * Float4(inv_H_R_f_));
-      const Float4 sM = s * Float4(density_M_f_) * exponential_path_factor(climb * Float4(inv_H_M_f_));
-      const Float4 cos_t = x * Float4(static_cast<float>(sun_dir_.x)) + z * Float4(static_cast<float>(sun_dir_.z));
-      const Float4 pR = rayleigh_phase_per_sr(cos_t);
-      const Float4 pM = henyey_greenstein_phase_per_sr(cos_t, static_cast<float>(params_.aerosol_g));
+      const FloatV climb = s * z;
+      const FloatV sR = s * FloatV(density_R_f_) * exponential_path_factor(climb * FloatV(inv_H_R_f_));
+      const FloatV sM = s * FloatV(density_M_f_) * exponential_path_factor(climb * FloatV(inv_H_M_f_));
+      const FloatV cos_t = x * FloatV(static_cast<float>(sun_dir_.x)) + z * FloatV(static_cast<float>(sun_dir_.z));
+      const FloatV pR = rayleigh_phase_per_sr(cos_t);
+      const FloatV pM = henyey_greenstein_phase_per_sr(cos_t, static_cast<float>(params_.aerosol_g));
       float* t_out[3] = {transmittance.r + i, transmittance.g + i, transmittance.b + i};
       float* s_out[3] = {inscatter.r + i, inscatter.g + i, inscatter.b + i};
       for (std::size_t c = 0; c < kRgbChannels; ++c) {
-        const Float4 tau_R = Float4(beta_R_f_[c]) * sR, tau_M = Float4(beta_M_f_[c]) * sM;
-        const Float4 tau = tau_R + tau_M;
-        const ExtinctionF4 e = fast_beer_lambert(tau);
-        const Float4 positive = tau > zero;
+        const FloatV tau_R = FloatV(beta_R_f_[c]) * sR, tau_M = FloatV(beta_M_f_[c]) * sM;
+        const FloatV tau = tau_R + tau_M;
+        const ExtinctionLanes<FloatV> e = fast_beer_lambert(tau);
+        const FloatV positive = tau > zero;
         e.transmittance.store(t_out[c]);
-        select(positive, (tau_R * pR + tau_M * pM) / select(positive, tau, Float4(1.0f)) * Float4(sun_f_[c]) * e.scattered, zero)
+        select(positive, (tau_R * pR + tau_M * pM) / select(positive, tau, FloatV(1.0f)) * FloatV(sun_f_[c]) * e.scattered, zero)
             .store(s_out[c]);
       }
     }
@@ -239,23 +239,23 @@ class PreethamModel final : public AtmosphereModel {
   }
 
  private:
-  // perez_sky() on four lanes in float (views with sun-frame x and z), written to r, g, b.
-  void perez_sky(Float4 view_x, Float4 view_z, float* r, float* g, float* b) const {
-    const Float4 cos_theta = max(view_z, Float4(1e-4f));  // perez_F's clamp (and max(0, z) before it)
-    const Float4 cos_gamma =
-        max(min(view_x * Float4(static_cast<float>(sun_dir_.x)) + view_z * Float4(static_cast<float>(sun_dir_.z)), Float4(1.0f)),
-            Float4(-1.0f));
-    const Float4 gamma = fast_acos(cos_gamma), cos2_gamma = cos_gamma * cos_gamma;
+  // perez_sky() on the lanes of FloatV in float (views with sun-frame x and z), written to r, g, b.
+  void perez_sky(FloatV view_x, FloatV view_z, float* r, float* g, float* b) const {
+    const FloatV cos_theta = max(view_z, FloatV(1e-4f));  // perez_F's clamp (and max(0, z) before it)
+    const FloatV cos_gamma =
+        max(min(view_x * FloatV(static_cast<float>(sun_dir_.x)) + view_z * FloatV(static_cast<float>(sun_dir_.z)), FloatV(1.0f)),
+            FloatV(-1.0f));
+    const FloatV gamma = fast_acos(cos_gamma), cos2_gamma = cos_gamma * cos_gamma;
     const auto F = [&](const PerezF& k) {
-      return (Float4(k.P) + Float4(k.Q) * fast_exp(Float4(k.B) / cos_theta)) *
-             (Float4(1.0f) + Float4(k.C) * fast_exp(Float4(k.D) * gamma) + Float4(k.E) * cos2_gamma);
+      return (FloatV(k.P) + FloatV(k.Q) * fast_exp(FloatV(k.B) / cos_theta)) *
+             (FloatV(1.0f) + FloatV(k.C) * fast_exp(FloatV(k.D) * gamma) + FloatV(k.E) * cos2_gamma);
     };
-    const Float4 Y = F(perez_Y_), cx = F(perez_x_), cy = F(perez_y_);  // already times V_zenith / F(0, theta_s)
+    const FloatV Y = F(perez_Y_), cx = F(perez_x_), cy = F(perez_y_);  // already times V_zenith / F(0, theta_s)
     // Yxy -> XYZ -> linear sRGB (core/spectral/color.h), a negative channel clamped to 0.
-    const Float4 X = cx * Y / cy, Z = (Float4(1.0f) - cx - cy) * Y / cy;
+    const FloatV X = cx * Y / cy, Z = (FloatV(1.0f) - cx - cy) * Y / cy;
     float* out[3] = {r, g, b};
     for (int c = 0; c < 3; ++c)
-      max(Float4(xyz_to_rgb_[c][0]) * X + Float4(xyz_to_rgb_[c][1]) * Y + Float4(xyz_to_rgb_[c][2]) * Z, Float4(0.0f)).store(out[c]);
+      max(FloatV(xyz_to_rgb_[c][0]) * X + FloatV(xyz_to_rgb_[c][1]) * Y + FloatV(xyz_to_rgb_[c][2]) * Z, FloatV(0.0f)).store(out[c]);
   }
 
   // The Perez sky of the paper at a view above the horizontal (theta clamped to 90 deg).

@@ -53,50 +53,52 @@ OpticalLengths spherical_optical_lengths(const SphericalRay& ray, double length_
 
 namespace {
 
-// (1 - e^-a) / a and e^-a on four lanes: the series 1 - a/2 + a^2/6 - a^3/24 + a^4/120 - a^5/720
+// (1 - e^-a) / a and e^-a on the lanes: the series 1 - a/2 + a^2/6 - a^3/24 + a^4/120 - a^5/720
 // for |a| < 0.1 (truncation < a^6/5040 = 2e-10), else the quotient (cancellation < 1e-6 relative).
-inline Float4 mean_of_exp(Float4 a, Float4 exp_minus_a) {
-  const Float4 small = abs(a) < Float4(0.1f);
-  const Float4 series =
-      Float4(1.0f) +
-      a * (Float4(-0.5f) + a * (Float4(1.0f / 6.0f) + a * (Float4(-1.0f / 24.0f) + a * (Float4(1.0f / 120.0f) + a * Float4(-1.0f / 720.0f)))));
+inline FloatV mean_of_exp(FloatV a, FloatV exp_minus_a) {
+  const FloatV small = abs(a) < FloatV(0.1f);
+  const FloatV series =
+      FloatV(1.0f) +
+      a * (FloatV(-0.5f) + a * (FloatV(1.0f / 6.0f) + a * (FloatV(-1.0f / 24.0f) + a * (FloatV(1.0f / 120.0f) + a * FloatV(-1.0f / 720.0f)))));
   if (all(small)) return series;
-  return select(small, series, (Float4(1.0f) - exp_minus_a) / select(small, Float4(1.0f), a));
+  return select(small, series, (FloatV(1.0f) - exp_minus_a) / select(small, FloatV(1.0f), a));
 }
 
 // ceil(x) for 0 <= x < 2^31 (SSE2 has no rounding instruction).
-inline Float4 ceil_non_negative(Float4 x) {
-  const Float4 t = truncate(x);
-  return t + select(t < x, Float4(1.0f), Float4(0.0f));
+inline FloatV ceil_non_negative(FloatV x) {
+  const FloatV t = truncate(x);
+  return t + select(t < x, FloatV(1.0f), FloatV(0.0f));
 }
 
 }  // namespace
 
-OpticalLengths4 spherical_optical_lengths(float ground_radius_m, float r0_m, Float4 mu, Float4 length_m, float H_R_m, float H_M_m,
+OpticalLengthsV spherical_optical_lengths(float ground_radius_m, float r0_m, FloatV mu, FloatV length_m, float H_R_m, float H_M_m,
                                           float max_piece_m, int max_pieces, float origin_density_R, float origin_density_M) {
-  const Float4 zero(0.0f);
-  const Float4 d = max(length_m, zero);
-  const Float4 n = min(max(ceil_non_negative(min(d / Float4(max_piece_m), Float4(1e6f))), Float4(1.0f)),
-                       Float4(static_cast<float>(std::max(1, max_pieces))));
-  const Float4 L = d / n;
-  const Float4 r0(r0_m), r0_sq(r0_m * r0_m), two_r0_mu = Float4(2.0f * r0_m) * mu;
-  const Float4 inv_H_R(1.0f / H_R_m), inv_H_M(1.0f / H_M_m);
+  const FloatV zero(0.0f);
+  const FloatV d = max(length_m, zero);
+  const FloatV n = min(max(ceil_non_negative(min(d / FloatV(max_piece_m), FloatV(1e6f))), FloatV(1.0f)),
+                       FloatV(static_cast<float>(std::max(1, max_pieces))));
+  const FloatV L = d / n;
+  const FloatV r0(r0_m), r0_sq(r0_m * r0_m), two_r0_mu = FloatV(2.0f * r0_m) * mu;
+  const FloatV inv_H_R(1.0f / H_R_m), inv_H_M(1.0f / H_M_m);
   const float z0 = std::max(0.0f, r0_m - ground_radius_m);
-  Float4 z_a(z0), eR_a(origin_density_R), eM_a(origin_density_M);
-  OpticalLengths4 out{zero, zero};
-  const int pieces = static_cast<int>(std::max({n.lane(0), n.lane(1), n.lane(2), n.lane(3)}));
+  FloatV z_a(z0), eR_a(origin_density_R), eM_a(origin_density_M);
+  OpticalLengthsV out{zero, zero};
+  float most_pieces = 1.0f;
+  for (int k = 0; k < FloatV::kLanes; ++k) most_pieces = std::max(most_pieces, n.lane(k));
+  const int pieces = static_cast<int>(most_pieces);
   for (int i = 1; i <= pieces; ++i) {
-    const Float4 active = Float4(static_cast<float>(i)) <= n;
-    const Float4 x = L * Float4(static_cast<float>(i));
-    const Float4 q = x * (x + two_r0_mu);
-    const Float4 z_b = max(zero, Float4(z0) + q / (sqrt(max(zero, q + r0_sq)) + r0));
-    const Float4 aR = (z_b - z_a) * inv_H_R, aM = (z_b - z_a) * inv_H_M;
+    const FloatV active = FloatV(static_cast<float>(i)) <= n;
+    const FloatV x = L * FloatV(static_cast<float>(i));
+    const FloatV q = x * (x + two_r0_mu);
+    const FloatV z_b = max(zero, FloatV(z0) + q / (sqrt(max(zero, q + r0_sq)) + r0));
+    const FloatV aR = (z_b - z_a) * inv_H_R, aM = (z_b - z_a) * inv_H_M;
     // e^-a serves the next piece's start density and the quotient form of mean_of_exp. On the last
     // piece there is no next piece, and where every lane takes the series (a short near-level
     // piece: most terrain pixels) nothing reads it: no exp then (the answer's bits are the same).
     const bool last = i == pieces;
-    const Float4 xR = last && all(abs(aR) < Float4(0.1f)) ? zero : fast_exp(-aR);
-    const Float4 xM = last && all(abs(aM) < Float4(0.1f)) ? zero : fast_exp(-aM);
+    const FloatV xR = last && all(abs(aR) < FloatV(0.1f)) ? zero : fast_exp(-aR);
+    const FloatV xM = last && all(abs(aM) < FloatV(0.1f)) ? zero : fast_exp(-aM);
     out.rayleigh_m = out.rayleigh_m + select(active, L * eR_a * mean_of_exp(aR, xR), zero);
     out.mie_m = out.mie_m + select(active, L * eM_a * mean_of_exp(aM, xM), zero);
     z_a = z_b;

@@ -8,7 +8,7 @@
 // and L e_a (1 - a/2 + a^2/6) for |a| < 1e-4 (the horizontal limit L e_a, without 0/0). The error is
 // the curvature of the ray within a piece: its sagitta L^2 / (8 R), 8 m for a 20 km piece.
 // Two constituents (molecules, aerosols) share the same geometry, so both are computed together.
-#include "core/common/float4.h"
+#include "core/common/float_lanes.h"
 
 namespace skyrender {
 
@@ -32,17 +32,17 @@ OpticalLengths spherical_optical_lengths(const SphericalRay& ray, double length_
                                          double max_piece_m, int max_pieces, double origin_density_R,
                                          double origin_density_M);
 
-// The same on four rays from one origin (radius r0_m, densities at the origin given), in float, for
+// The same on FloatV::kLanes rays (four or eight) from one origin (radius r0_m, densities at the origin given), in float, for
 // a model's batch path: lane k has cosine mu[k] and length length_m[k] (>= 0) and its own number of
 // pieces. Two differences from the double form, both to keep float's digits: the altitude change
 // along the ray is formed without the cancellation of two radii, dz = x (x + 2 r0 mu) / (r(x) + r0),
 // and each piece is L e_a (1 - e^-a) / a, its end density e_b = e_a e^-a (one exp per piece and
 // constituent, not two), with the series of (1 - e^-a) / a for |a| < 0.1.
-struct OpticalLengths4 {
-  Float4 rayleigh_m;
-  Float4 mie_m;
+struct OpticalLengthsV {
+  FloatV rayleigh_m;
+  FloatV mie_m;
 };
-OpticalLengths4 spherical_optical_lengths(float ground_radius_m, float r0_m, Float4 mu, Float4 length_m, float H_R_m, float H_M_m,
+OpticalLengthsV spherical_optical_lengths(float ground_radius_m, float r0_m, FloatV mu, FloatV length_m, float H_R_m, float H_M_m,
                                           float max_piece_m, int max_pieces, float origin_density_R, float origin_density_M);
 
 }  // namespace skyrender

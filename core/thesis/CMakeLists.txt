@@ -11,6 +11,8 @@ add_library(sr_thesis STATIC
   altitude_interpolation.cpp
   thesis_model.cpp
 )
+# The thesis model's batch kernels: AVX2 where the build has it (top CMakeLists.txt, SKYRENDER_AVX2).
+set_source_files_properties(thesis_model.cpp PROPERTIES COMPILE_OPTIONS "${SKYRENDER_KERNEL_OPTIONS}")
 target_link_libraries(sr_thesis
   PUBLIC sr_spectral sr_common glm::glm
   PRIVATE Ceres::ceres yaml-cpp TBB::tbb skyrender_warnings)

@@ -30,13 +30,14 @@ inline float mean_of_exp_over_f(float u) {
   return (1.0f - fast_exp(-u)) / u;
 }
 
-// The same on four lanes, lane for lane the same operations (both branches, then a select).
-inline Float4 mean_of_exp_over_f(Float4 u) {
-  const Float4 series =
-      Float4(1.0f) + u * (Float4(-0.5f) + u * (Float4(1.0f / 6.0f) + u * (Float4(-1.0f / 24.0f) + u * Float4(1.0f / 120.0f))));
-  const Float4 small = abs(u) < Float4(0.1f);
+// The same on four or eight lanes, lane for lane the same operations (both branches, then a select).
+template <FloatVector V>
+inline V mean_of_exp_over_f(V u) {
+  const V series =
+      V(1.0f) + u * (V(-0.5f) + u * (V(1.0f / 6.0f) + u * (V(-1.0f / 24.0f) + u * V(1.0f / 120.0f))));
+  const V small = abs(u) < V(0.1f);
   if (all(small)) return series;  // the common case of a near object: no exp, no division
-  const Float4 direct = (Float4(1.0f) - fast_exp(-u)) / select(small, Float4(1.0f), u);
+  const V direct = (V(1.0f) - fast_exp(-u)) / select(small, V(1.0f), u);
   return select(small, series, direct);
 }
 

@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/common/earth.h"
-#include "core/common/float4.h"
+#include "core/common/float_lanes.h"
 #include "core/common/rgb.h"
 
 namespace skyrender {
@@ -24,30 +24,34 @@ class SkyTexture {
 
   SkyTexture() : texels_(static_cast<std::size_t>(kRows) * kCols) {}
 
-  // Four lookups at once (the renderer's batch path), the same rule in float: the texel
-  // coordinates on four lanes, then each lane's four texels as four-float vectors (a texel is
-  // padded to 16 bytes for that), blended, and turned back into a red, a green and a blue vector.
-  // Writes lane k's colour to r[k], g[k], b[k].
-  void lookup(Float4 remapped_zenith_rad, Float4 abs_azimuth_rad, float* r, float* g, float* b) const {
+  // FloatV::kLanes lookups at once (the renderer's batch path, four or eight lanes), the same
+  // rule in float: the texel coordinates on all lanes, then each lane's four texels as four-float
+  // vectors (a texel is padded to 16 bytes for that), blended, and turned back into a red, a
+  // green and a blue vector four lanes at a time. Writes lane k's colour to r[k], g[k], b[k].
+  template <FloatVector V>
+  void lookup(V remapped_zenith_rad, V abs_azimuth_rad, float* r, float* g, float* b) const {
     // max(min(t, 1), 0), in the order that sends a NaN t to 0 (SSE's min/max return the second operand).
-    const auto unit = [](Float4 t) { return max(min(t, Float4(1.0f)), Float4(0.0f)); };
-    const Float4 u = unit(remapped_zenith_rad * Float4(static_cast<float>(2.0 / earth::kPi))) * Float4(kRows - 1.0f);
-    const Float4 v = unit(abs_azimuth_rad * Float4(static_cast<float>(1.0 / earth::kPi))) * Float4(kCols - 1.0f);
+    const auto unit = [](V t) { return max(min(t, V(1.0f)), V(0.0f)); };
+    const V u = unit(remapped_zenith_rad * V(static_cast<float>(2.0 / earth::kPi))) * V(kRows - 1.0f);
+    const V v = unit(abs_azimuth_rad * V(static_cast<float>(1.0 / earth::kPi))) * V(kCols - 1.0f);
     // min(trunc(u), kRows - 2) == trunc(min(u, kRows - 2)) for u >= 0.
-    const Float4 r0 = truncate(min(u, Float4(kRows - 2.0f))), c0 = truncate(min(v, Float4(kCols - 2.0f)));
-    alignas(16) float index[4], fu[4], fv[4];
-    (r0 * Float4(static_cast<float>(kCols)) + c0).store(index);  // exact: integers below 2^24
+    const V r0 = truncate(min(u, V(kRows - 2.0f))), c0 = truncate(min(v, V(kCols - 2.0f)));
+    alignas(32) float index[V::kLanes], fu[V::kLanes], fv[V::kLanes];
+    (r0 * V(static_cast<float>(kCols)) + c0).store(index);  // exact: integers below 2^24
     (u - r0).store(fu), (v - c0).store(fv);
-    Float4 c[4];
-    for (int k = 0; k < 4; ++k) {
-      const Texel* t = &texels_[static_cast<std::size_t>(index[k])];
-      const Float4 wv(fv[k]), wv1(1.0f - fv[k]), wu(fu[k]), wu1(1.0f - fu[k]);
-      const Float4 top = Float4::load(&t[0].colour.r) * wv1 + Float4::load(&t[1].colour.r) * wv;
-      const Float4 bottom = Float4::load(&t[kCols].colour.r) * wv1 + Float4::load(&t[kCols + 1].colour.r) * wv;
-      c[k] = top * wu1 + bottom * wu;
+    for (int q = 0; q < V::kLanes; q += 4) {
+      Float4 c[4];
+      for (int k = 0; k < 4; ++k) {
+        const int lane = q + k;
+        const Texel* t = &texels_[static_cast<std::size_t>(static_cast<int>(index[lane]))];
+        const Float4 wv(fv[lane]), wv1(1.0f - fv[lane]), wu(fu[lane]), wu1(1.0f - fu[lane]);
+        const Float4 top = Float4::load(&t[0].colour.r) * wv1 + Float4::load(&t[1].colour.r) * wv;
+        const Float4 bottom = Float4::load(&t[kCols].colour.r) * wv1 + Float4::load(&t[kCols + 1].colour.r) * wv;
+        c[k] = top * wu1 + bottom * wu;
+      }
+      transpose(c[0], c[1], c[2], c[3]);
+      c[0].store(r + q), c[1].store(g + q), c[2].store(b + q);
     }
-    transpose(c[0], c[1], c[2], c[3]);
-    c[0].store(r), c[1].store(g), c[2].store(b);
   }
 
   static double row_remapped_zenith_rad(int row) { return 0.5 * earth::kPi * row / (kRows - 1); }

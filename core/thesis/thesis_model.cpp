@@ -245,39 +245,39 @@ SegmentLight ThesisModel::segment(const glm::dvec3& v, double length_m) const {
   return out;
 }
 
-// The batch forms: sky_radiance and segment above, on four lanes in float.
+// The batch forms: sky_radiance and segment above, on the lanes of FloatV in float.
 void ThesisModel::sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const {
-  const Float4 remap(static_cast<float>(remap_scale_));
-  for (int i = 0; i < views.padded_count(); i += 4)
-    texture_.lookup(fast_acos(Float4::load(views.z + i)) * remap, fast_abs_atan2(Float4::load(views.y + i), Float4::load(views.x + i)),
+  const FloatV remap(static_cast<float>(remap_scale_));
+  for (int i = 0; i < views.padded_count(); i += FloatV::kLanes)
+    texture_.lookup(fast_acos(FloatV::load(views.z + i)) * remap, fast_abs_atan2(FloatV::load(views.y + i), FloatV::load(views.x + i)),
                     radiance.r + i, radiance.g + i, radiance.b + i);
 }
 
 void ThesisModel::segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const {
-  const Float4 remap(static_cast<float>(remap_scale_));
+  const FloatV remap(static_cast<float>(remap_scale_));
   const float r_m = static_cast<float>(earth::kGroundRadius_m + std::max(0.0, conditions_.observer_altitude_m));
-  const Float4 r(r_m), r2(r_m * r_m);
-  const Float4 rho0_r(static_cast<float>(ground_density_[0])), rho0_a(static_cast<float>(ground_density_[1]));
-  const Float4 inv_h_r(static_cast<float>(inv_h_[0])), inv_h_a(static_cast<float>(inv_h_[1]));
-  const Float4 zero(0.0f), one(1.0f), infinity(std::numeric_limits<float>::infinity());
-  for (int i = 0; i < views.padded_count(); i += 4) {
-    const Float4 z = Float4::load(views.z + i), d = Float4::load(views.length_m + i);
+  const FloatV r(r_m), r2(r_m * r_m);
+  const FloatV rho0_r(static_cast<float>(ground_density_[0])), rho0_a(static_cast<float>(ground_density_[1]));
+  const FloatV inv_h_r(static_cast<float>(inv_h_[0])), inv_h_a(static_cast<float>(inv_h_[1]));
+  const FloatV zero(0.0f), one(1.0f), infinity(std::numeric_limits<float>::infinity());
+  for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
+    const FloatV z = FloatV::load(views.z + i), d = FloatV::load(views.length_m + i);
     // RGB_atm: the sky map in the view mirrored about the local horizontal (segment's comment).
-    alignas(16) float sky[3][4];
-    texture_.lookup(fast_acos(abs(z)) * remap, fast_abs_atan2(Float4::load(views.y + i), Float4::load(views.x + i)), sky[0],
+    alignas(32) float sky[3][FloatV::kLanes];
+    texture_.lookup(fast_acos(abs(z)) * remap, fast_abs_atan2(FloatV::load(views.y + i), FloatV::load(views.x + i)), sky[0],
                     sky[1], sky[2]);
-    const Float4 empty = !(d > zero), endless = d >= infinity;  // "!" : no depth for d <= 0 or NaN
+    const FloatV empty = !(d > zero), endless = d >= infinity;  // "!" : no depth for d <= 0 or NaN
     // z2 - z1 and <rho> as in segment(), in float.
-    const Float4 mu = max(min(z, one), Float4(-1.0f));
-    const Float4 q = d * (d + Float4(2.0f) * r * mu);
-    const Float4 dz = q / (sqrt(max(zero, q + r2)) + r);
-    const Float4 rho_r = rho0_r * mean_of_exp_over_f(dz * inv_h_r);
-    const Float4 rho_a = rho0_a * mean_of_exp_over_f(dz * inv_h_a);
+    const FloatV mu = max(min(z, one), FloatV(-1.0f));
+    const FloatV q = d * (d + FloatV(2.0f) * r * mu);
+    const FloatV dz = q / (sqrt(max(zero, q + r2)) + r);
+    const FloatV rho_r = rho0_r * mean_of_exp_over_f(dz * inv_h_r);
+    const FloatV rho_a = rho0_a * mean_of_exp_over_f(dz * inv_h_a);
     float* t_out[3] = {transmittance.r + i, transmittance.g + i, transmittance.b + i};
     float* s_out[3] = {inscatter.r + i, inscatter.g + i, inscatter.b + i};
     for (int c = 0; c < 3; ++c) {
-      const Float4 s = fast_exp(-d * (Float4(eps0_r_[c]) * rho_r + Float4(eps0_a_[c]) * rho_a));
-      const Float4 colour = Float4::load(sky[c]);
+      const FloatV s = fast_exp(-d * (FloatV(eps0_r_[c]) * rho_r + FloatV(eps0_a_[c]) * rho_a));
+      const FloatV colour = FloatV::load(sky[c]);
       select(empty, one, select(endless, zero, s)).store(t_out[c]);
       select(empty, zero, select(endless, colour, (one - s) * colour)).store(s_out[c]);
     }
