@@ -60,17 +60,10 @@ float Heightfield::max_height_m() const {
   return height_m.empty() ? 0.0f : *std::max_element(height_m.begin(), height_m.end());
 }
 
-// Gnomonic mapping (heightfield.h): p = C + (R_g + h) * normalize(x, y, R_g). The z component is
-// written as (R_g + h) R_g / L - R_g = (h R_g - R_g (x^2 + y^2) / (L + R_g)) / L, with
-// L = |(x, y, R_g)|, which avoids subtracting two numbers of 6.4e6 m.
+// Gnomonic mapping (heightfield.h, earth::map_to_world) on a curved terrain; flat otherwise.
 glm::dvec3 Heightfield::world_position(double x_m, double y_m, double h_m) const {
   if (!follow_curvature) return {x_m, y_m, h_m};
-  const double R = earth::kGroundRadius_m;
-  const double rho2 = x_m * x_m + y_m * y_m;
-  const double L = std::sqrt(rho2 + R * R);
-  const double scale = (R + h_m) / L;
-  const double z = (h_m * R - R * rho2 / (L + R)) / L;
-  return {x_m * scale, y_m * scale, z};
+  return earth::map_to_world(x_m, y_m, h_m);
 }
 
 // Inverse gnomonic mapping: x = R_g p.x / (p.z + R_g), y = R_g p.y / (p.z + R_g).

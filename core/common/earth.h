@@ -60,9 +60,16 @@ namespace skyrender::earth {
 // Map coordinates (x east, y north, metres in the tangent plane at the terrain centre; h altitude)
 // to the world frame, by the gnomonic mapping: the point lies on the ray from the Earth's centre
 // through (x, y) on the tangent plane, at radius R_g + h. Its altitude is exactly h.
+//   p = C + (R_g + h) normalize(x, y, R_g); the z component written as
+//   (R_g + h) R_g / L - R_g = (h R_g - R_g (x^2 + y^2) / (L + R_g)) / L,  L = |(x, y, R_g)|,
+// which avoids subtracting two numbers of 6.4e6 m (the terrain's vertices and the camera use this
+// one function: raytrace/heightfield.cpp).
 inline glm::dvec3 map_to_world(double x_m, double y_m, double h_m) {
-  const glm::dvec3 d = glm::normalize(glm::dvec3(x_m, y_m, kGroundRadius_m));
-  return centre() + (kGroundRadius_m + h_m) * d;
+  const double R = kGroundRadius_m;
+  const double rho2 = x_m * x_m + y_m * y_m;
+  const double L = std::sqrt(rho2 + R * R);
+  const double scale = (R + h_m) / L;
+  return {x_m * scale, y_m * scale, (h_m * R - R * rho2 / (L + R)) / L};
 }
 
 // The local east-north-up frame at a world point (unit vectors). North is the world +y axis
