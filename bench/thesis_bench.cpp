@@ -87,6 +87,46 @@ void BM_segment(benchmark::State& state) {
 }
 BENCHMARK(BM_segment)->Arg(0)->Arg(1);
 
+// The batch forms the renderer calls (ViewBatch of 256 lanes, FloatV), on the same directions and
+// lengths as BM_sky_radiance / BM_segment; items/s is pixels per second.
+std::vector<ViewBatch> batches() {
+  const auto dirs = directions();
+  std::vector<ViewBatch> out(kCalls / ViewBatch::kCapacity);
+  for (int i = 0; i < kCalls; ++i)
+    out[static_cast<std::size_t>(i / ViewBatch::kCapacity)].push(static_cast<float>(dirs[i].x), static_cast<float>(dirs[i].y),
+                                                               static_cast<float>(dirs[i].z),
+                                                               static_cast<float>(100.0 * std::pow(1000.0, (i % 64) / 63.0)));
+  return out;
+}
+
+void BM_sky_radiance_batch(benchmark::State& state) {
+  auto m = per_pixel_model(static_cast<int>(state.range(0)));
+  m->prepare({1000.0, 40.0 * kDeg, 3.0});
+  const auto views = batches();
+  RgbBatch out;
+  for (auto _ : state)
+    for (const ViewBatch& b : views) {
+      m->sky_radiance_batch(b, out);
+      benchmark::DoNotOptimize(out.r[0]);
+    }
+  state.SetItemsProcessed(state.iterations() * kCalls);
+}
+BENCHMARK(BM_sky_radiance_batch)->Arg(0)->Arg(1);
+
+void BM_segment_batch(benchmark::State& state) {
+  auto m = per_pixel_model(static_cast<int>(state.range(0)));
+  m->prepare({1000.0, 40.0 * kDeg, 3.0});
+  const auto views = batches();
+  RgbBatch t, l;
+  for (auto _ : state)
+    for (const ViewBatch& b : views) {
+      m->segment_batch(b, t, l);
+      benchmark::DoNotOptimize(l.r[0]);
+    }
+  state.SetItemsProcessed(state.iterations() * kCalls);
+}
+BENCHMARK(BM_segment_batch)->Arg(0)->Arg(1);
+
 // One cell: simulate the 271-direction map and fit Y, x, y. Arg: 0 = synthetic, 1 = reference.
 void BM_bake_one_cell(benchmark::State& state) {
   std::unique_ptr<AtmosphereModel> source;
