@@ -7,7 +7,6 @@
 // the bright band just above it at every altitude.
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -23,13 +22,12 @@ class SkyTexture {
   static constexpr int kRows = 64;    // theta' 0 .. 90 deg, 1.43 deg apart
   static constexpr int kCols = 128;   // phi 0 .. 180 deg, 1.42 deg apart
 
-  SkyTexture() : texels_(static_cast<std::size_t>(kRows) * kCols), cells_(texels_.size()) {}
+  SkyTexture() : texels_(static_cast<std::size_t>(kRows) * kCols) {}
 
   // FloatV::kLanes lookups at once (the renderer's batch path, four or eight lanes), the same
-  // rule in float: the texel coordinates on all lanes, then each lane's cell (below) read as four
-  // four-float vectors and evaluated, and the colours turned back into a red, a green and a blue
-  // vector four lanes at a time. Writes lane k's colour to r[k], g[k], b[k]. Only valid after
-  // build_cells().
+  // rule in float: the texel coordinates on all lanes, then each lane's four texels as four-float
+  // vectors (a texel is padded to 16 bytes for that), blended, and turned back into a red, a
+  // green and a blue vector four lanes at a time. Writes lane k's colour to r[k], g[k], b[k].
   template <FloatVector V>
   void lookup(V remapped_zenith_rad, V abs_azimuth_rad, float* r, float* g, float* b) const {
     // max(min(t, 1), 0), in the order that sends a NaN t to 0 (SSE's min/max return the second operand).
@@ -45,30 +43,15 @@ class SkyTexture {
       Float4 c[4];
       for (int k = 0; k < 4; ++k) {
         const int lane = q + k;
-        const Cell& cell = cells_[static_cast<std::size_t>(static_cast<int>(index[lane]))];
-        const Float4 wu(fu[lane]), wv(fv[lane]);
-        c[k] = Float4::load(cell.t00) + wv * Float4::load(cell.dv) + wu * (Float4::load(cell.du) + wv * Float4::load(cell.duv));
+        const Texel* t = &texels_[static_cast<std::size_t>(static_cast<int>(index[lane]))];
+        const Float4 wv(fv[lane]), wv1(1.0f - fv[lane]), wu(fu[lane]), wu1(1.0f - fu[lane]);
+        const Float4 top = Float4::load(&t[0].colour.r) * wv1 + Float4::load(&t[1].colour.r) * wv;
+        const Float4 bottom = Float4::load(&t[kCols].colour.r) * wv1 + Float4::load(&t[kCols + 1].colour.r) * wv;
+        c[k] = top * wu1 + bottom * wu;
       }
       transpose(c[0], c[1], c[2], c[3]);
       c[0].store(r + q), c[1].store(g + q), c[2].store(b + q);
     }
-  }
-
-  // The batch lookup's form of the texels, made once after they are written (the model's
-  // prepare()): each cell's bilinear interpolant as t00 + fv (t01 - t00) + fu ((t10 - t00) +
-  // fv (t11 - t10 - t01 + t00)), its four vectors in one 64-byte line. A lookup then reads one
-  // cache line (two texel rows before) and does three multiplies and three adds per lane instead of
-  // six and three plus two weight complements. Equal to lookup(double, double) up to float
-  // rounding (tested with the model's batch forms, tests/render/model_batch_test.cpp).
-  void build_cells() {
-    for (int row = 0; row + 1 < kRows; ++row)
-      for (int col = 0; col + 1 < kCols; ++col) {
-        const Rgb t00 = at(row, col), t01 = at(row, col + 1), t10 = at(row + 1, col), t11 = at(row + 1, col + 1);
-        const Rgb dv = t01 - t00, du = t10 - t00, duv = (t11 - t10) - dv;
-        Cell& cell = cells_[static_cast<std::size_t>(row) * kCols + col];
-        for (const auto& [to, from] : {std::pair{cell.t00, t00}, {cell.dv, dv}, {cell.du, du}, {cell.duv, duv}})
-          to[0] = from.r, to[1] = from.g, to[2] = from.b;
-      }
   }
 
   static double row_remapped_zenith_rad(int row) { return 0.5 * earth::kPi * row / (kRows - 1); }
@@ -94,19 +77,13 @@ class SkyTexture {
   }
 
  private:
-  // A texel padded to four floats.
+  // A texel padded to four floats, so that the batch lookup reads it as one vector.
   struct alignas(16) Texel {
     Rgb colour;
     float unused = 0.0f;
   };
   static_assert(sizeof(Texel) == 16);
   std::vector<Texel> texels_;
-  // build_cells(): one per texel (the last row and column unused, so that a cell has its texel's index).
-  struct alignas(64) Cell {
-    float t00[4] = {}, dv[4] = {}, du[4] = {}, duv[4] = {};
-  };
-  static_assert(sizeof(Cell) == 64);
-  std::vector<Cell> cells_;
 };
 
 }  // namespace skyrender

@@ -187,7 +187,6 @@ bool ThesisModel::prepare(const SkyConditions& c) {
       texture_.at(row, col) = desaturate_into_gamut(to_linear_srgb(to_xyz(yxy)));
     }
   }
-  texture_.build_cells();
 
   // Segment: the constant parts of the Musgrave optical depth.
   aerosol_ = aerosol_extinction(atmosphere_, c.turbidity);
