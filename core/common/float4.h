@@ -47,6 +47,7 @@ inline Float4 operator<(Float4 a, Float4 b) { return Float4(_mm_cmplt_ps(a.v, b.
 inline Float4 operator<=(Float4 a, Float4 b) { return Float4(_mm_cmple_ps(a.v, b.v)); }
 inline Float4 operator>(Float4 a, Float4 b) { return Float4(_mm_cmpgt_ps(a.v, b.v)); }
 inline Float4 operator>=(Float4 a, Float4 b) { return Float4(_mm_cmpge_ps(a.v, b.v)); }
+inline Float4 operator==(Float4 a, Float4 b) { return Float4(_mm_cmpeq_ps(a.v, b.v)); }
 inline Float4 operator&(Float4 a, Float4 b) { return Float4(_mm_and_ps(a.v, b.v)); }
 inline Float4 operator|(Float4 a, Float4 b) { return Float4(_mm_or_ps(a.v, b.v)); }
 // The complement of a mask (!(a > b) is true where a <= b or either is NaN).
@@ -101,6 +102,7 @@ inline Float4 operator<(Float4 a, Float4 b) { return float4_detail::map(a, b, []
 inline Float4 operator<=(Float4 a, Float4 b) { return float4_detail::map(a, b, [](float x, float y) { return float4_detail::mask(x <= y); }); }
 inline Float4 operator>(Float4 a, Float4 b) { return float4_detail::map(a, b, [](float x, float y) { return float4_detail::mask(x > y); }); }
 inline Float4 operator>=(Float4 a, Float4 b) { return float4_detail::map(a, b, [](float x, float y) { return float4_detail::mask(x >= y); }); }
+inline Float4 operator==(Float4 a, Float4 b) { return float4_detail::map(a, b, [](float x, float y) { return float4_detail::mask(x == y); }); }
 inline Float4 operator&(Float4 a, Float4 b) {
   return float4_detail::map(a, b, [](float x, float y) { return std::bit_cast<float>(float4_detail::bits(x) & float4_detail::bits(y)); });
 }

@@ -42,6 +42,7 @@ inline Float8 operator<(Float8 a, Float8 b) { return Float8(_mm256_cmp_ps(a.v, b
 inline Float8 operator<=(Float8 a, Float8 b) { return Float8(_mm256_cmp_ps(a.v, b.v, _CMP_LE_OQ)); }
 inline Float8 operator>(Float8 a, Float8 b) { return Float8(_mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ)); }
 inline Float8 operator>=(Float8 a, Float8 b) { return Float8(_mm256_cmp_ps(a.v, b.v, _CMP_GE_OQ)); }
+inline Float8 operator==(Float8 a, Float8 b) { return Float8(_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)); }
 inline Float8 operator&(Float8 a, Float8 b) { return Float8(_mm256_and_ps(a.v, b.v)); }
 inline Float8 operator|(Float8 a, Float8 b) { return Float8(_mm256_or_ps(a.v, b.v)); }
 inline Float8 operator!(Float8 m) { return Float8(_mm256_xor_ps(m.v, _mm256_castsi256_ps(_mm256_set1_epi32(-1)))); }

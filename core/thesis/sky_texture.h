@@ -25,9 +25,13 @@ class SkyTexture {
   SkyTexture() : texels_(static_cast<std::size_t>(kRows) * kCols) {}
 
   // FloatV::kLanes lookups at once (the renderer's batch path, four or eight lanes), the same
-  // rule in float: the texel coordinates on all lanes, then each lane's four texels as four-float
-  // vectors (a texel is padded to 16 bytes for that), blended, and turned back into a red, a
-  // green and a blue vector four lanes at a time. Writes lane k's colour to r[k], g[k], b[k].
+  // rule in float, written to r[k], g[k], b[k] for lane k. Neighbouring pixels of a tile are
+  // 0.06 deg apart and a texel 1.4 deg wide, so most vectors of lanes fall in one cell: then the
+  // cell's four texels are read once and each channel is blended on all lanes at once. Otherwise
+  // each lane's four texels are read as four-float vectors (a texel is padded to 16 bytes for
+  // that), blended, and turned back into channel vectors four lanes at a time. Both do, per lane
+  // and channel, the same operations in the same order: (t00 (1 - fv) + t01 fv) (1 - fu) +
+  // (t10 (1 - fv) + t11 fv) fu, so which one ran does not change a bit.
   template <FloatVector V>
   void lookup(V remapped_zenith_rad, V abs_azimuth_rad, float* r, float* g, float* b) const {
     // max(min(t, 1), 0), in the order that sends a NaN t to 0 (SSE's min/max return the second operand).
@@ -36,15 +40,28 @@ class SkyTexture {
     const V v = unit(abs_azimuth_rad * V(static_cast<float>(1.0 / earth::kPi))) * V(kCols - 1.0f);
     // min(trunc(u), kRows - 2) == trunc(min(u, kRows - 2)) for u >= 0.
     const V r0 = truncate(min(u, V(kRows - 2.0f))), c0 = truncate(min(v, V(kCols - 2.0f)));
-    alignas(32) float index[V::kLanes], fu[V::kLanes], fv[V::kLanes];
-    (r0 * V(static_cast<float>(kCols)) + c0).store(index);  // exact: integers below 2^24
-    (u - r0).store(fu), (v - c0).store(fv);
+    const V cell = r0 * V(static_cast<float>(kCols)) + c0;  // exact: integers below 2^24
+    const V fu = u - r0, fv = v - c0;
+    const float first = cell.lane(0);
+    if (all(cell == V(first))) {
+      const Texel* t = &texels_[static_cast<std::size_t>(static_cast<int>(first))];
+      const V wv1 = V(1.0f) - fv, wu1 = V(1.0f) - fu;
+      float* out[3] = {r, g, b};
+      for (int c = 0; c < 3; ++c) {
+        const auto texel = [&](int offset) { return V((&t[offset].colour.r)[c]); };
+        const V top = texel(0) * wv1 + texel(1) * fv, bottom = texel(kCols) * wv1 + texel(kCols + 1) * fv;
+        (top * wu1 + bottom * fu).store(out[c]);
+      }
+      return;
+    }
+    alignas(32) float index[V::kLanes], fu_lane[V::kLanes], fv_lane[V::kLanes];
+    cell.store(index), fu.store(fu_lane), fv.store(fv_lane);
     for (int q = 0; q < V::kLanes; q += 4) {
       Float4 c[4];
       for (int k = 0; k < 4; ++k) {
         const int lane = q + k;
         const Texel* t = &texels_[static_cast<std::size_t>(static_cast<int>(index[lane]))];
-        const Float4 wv(fv[lane]), wv1(1.0f - fv[lane]), wu(fu[lane]), wu1(1.0f - fu[lane]);
+        const Float4 wv(fv_lane[lane]), wv1(1.0f - fv_lane[lane]), wu(fu_lane[lane]), wu1(1.0f - fu_lane[lane]);
         const Float4 top = Float4::load(&t[0].colour.r) * wv1 + Float4::load(&t[1].colour.r) * wv;
         const Float4 bottom = Float4::load(&t[kCols].colour.r) * wv1 + Float4::load(&t[kCols + 1].colour.r) * wv;
         c[k] = top * wu1 + bottom * wu;
