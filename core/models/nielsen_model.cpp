@@ -153,18 +153,29 @@ class NielsenModel final : public AtmosphereModel {
       // The table coordinate of sky_radiance(), then each lane's two nodes.
       const FloatV x = sqrt(max(select(above, (mu - mu_h) / (one - mu_h), (mu_h - mu) / (mu_h + one)), FloatV(0.0f)));
       const FloatV f = min(x, one) * FloatV(kTableNodes - 1.0f);
-      alignas(32) float fs[FloatV::kLanes], sR[FloatV::kLanes], sM[FloatV::kLanes], up[FloatV::kLanes];
-      f.store(fs);
-      above.store(up);
-      for (int k = 0; k < FloatV::kLanes; ++k) {
-        const auto& t = std::bit_cast<std::uint32_t>(up[k]) ? sky_table_f_ : ground_table_f_;
-        const int j = std::min(kTableNodes - 2, static_cast<int>(fs[k]));
-        const float w = fs[k] - static_cast<float>(j);
-        sR[k] = t[j][0] + w * (t[j + 1][0] - t[j][0]);
-        sM[k] = t[j][1] + w * (t[j + 1][1] - t[j][1]);
+      const FloatV node = min(truncate(f), FloatV(kTableNodes - 2.0f)), w = f - node;
+      OpticalLengthsV s;
+      const float first = node.lane(0);
+      if (all(node == FloatV(first)) && (all(above) || !any(above))) {
+        // Every lane between the same two nodes of the same table (neighbouring pixels of a tile,
+        // usually): the nodes read once. Per lane the same operations as below, the same bits.
+        const auto& t = any(above) ? sky_table_f_ : ground_table_f_;
+        const int j = static_cast<int>(first);
+        s.rayleigh_m = FloatV(t[j][0]) + w * FloatV(t[j + 1][0] - t[j][0]);
+        s.mie_m = FloatV(t[j][1]) + w * FloatV(t[j + 1][1] - t[j][1]);
+      } else {
+        alignas(32) float js[FloatV::kLanes], ws[FloatV::kLanes], sR[FloatV::kLanes], sM[FloatV::kLanes], up[FloatV::kLanes];
+        node.store(js), w.store(ws), above.store(up);
+        for (int k = 0; k < FloatV::kLanes; ++k) {
+          const auto& t = std::bit_cast<std::uint32_t>(up[k]) ? sky_table_f_ : ground_table_f_;
+          const int j = static_cast<int>(js[k]);
+          sR[k] = t[j][0] + ws[k] * (t[j + 1][0] - t[j][0]);
+          sM[k] = t[j][1] + ws[k] * (t[j + 1][1] - t[j][1]);
+        }
+        s = {FloatV::load(sR), FloatV::load(sM)};
       }
       FloatV fex[3], lin[3];
-      scatter(FloatV::load(views.x + i), FloatV::load(views.z + i), {FloatV::load(sR), FloatV::load(sM)}, fex, lin);
+      scatter(FloatV::load(views.x + i), FloatV::load(views.z + i), s, fex, lin);
       float* out[3] = {radiance.r + i, radiance.g + i, radiance.b + i};
       for (std::size_t c = 0; c < kRgbChannels; ++c)
         (select(above, FloatV(0.0f), FloatV(static_cast<float>(ground_rgb_[c])) * fex[c]) + lin[c]).store(out[c]);
