@@ -26,9 +26,9 @@ class SkyTexture {
 
   // FloatV::kLanes lookups at once (the renderer's batch path, four or eight lanes), the same
   // rule in float, written to r[k], g[k], b[k] for lane k. Neighbouring pixels of a tile are
-  // 0.06 deg apart and a texel 1.4 deg wide, so most vectors of lanes fall in one cell: then the
-  // cell's four texels are read once and each channel is blended on all lanes at once. Otherwise
-  // each lane's four texels are read as four-float vectors (a texel is padded to 16 bytes for
+  // 0.06 deg apart and a texel 1.4 deg wide, so most vectors of lanes fall in one or two cells:
+  // then each cell's four texels are read once and each channel is blended on all lanes at once.
+  // Otherwise each lane's four texels are read as four-float vectors (a texel is padded to 16 bytes for
   // that), blended, and turned back into channel vectors four lanes at a time. Both do, per lane
   // and channel, the same operations in the same order: (t00 (1 - fv) + t01 fv) (1 - fu) +
   // (t10 (1 - fv) + t11 fv) fu, so which one ran does not change a bit.
@@ -42,15 +42,23 @@ class SkyTexture {
     const V r0 = truncate(min(u, V(kRows - 2.0f))), c0 = truncate(min(v, V(kCols - 2.0f)));
     const V cell = r0 * V(static_cast<float>(kCols)) + c0;  // exact: integers below 2^24
     const V fu = u - r0, fv = v - c0;
-    const float first = cell.lane(0);
-    if (all(cell == V(first))) {
-      const Texel* t = &texels_[static_cast<std::size_t>(static_cast<int>(first))];
+    // The vector's lanes usually lie in one cell, or in two (a run of pixels crossing a texel
+    // boundary): each such cell is blended on all lanes and each lane takes its own cell's answer.
+    const float first = cell.lane(0), last = cell.lane(V::kLanes - 1);
+    const V in_first = cell == V(first);
+    if (all(in_first | (cell == V(last)))) {
       const V wv1 = V(1.0f) - fv, wu1 = V(1.0f) - fu;
+      const auto blend = [&](float cell_index, int channel) {
+        const Texel* t = &texels_[static_cast<std::size_t>(static_cast<int>(cell_index))];
+        const auto texel = [&](int offset) { return V((&t[offset].colour.r)[channel]); };
+        const V top = texel(0) * wv1 + texel(1) * fv, bottom = texel(kCols) * wv1 + texel(kCols + 1) * fv;
+        return top * wu1 + bottom * fu;
+      };
+      const bool one_cell = all(in_first);
       float* out[3] = {r, g, b};
       for (int c = 0; c < 3; ++c) {
-        const auto texel = [&](int offset) { return V((&t[offset].colour.r)[c]); };
-        const V top = texel(0) * wv1 + texel(1) * fv, bottom = texel(kCols) * wv1 + texel(kCols + 1) * fv;
-        (top * wu1 + bottom * fu).store(out[c]);
+        const V a = blend(first, c);
+        (one_cell ? a : select(in_first, a, blend(last, c))).store(out[c]);
       }
       return;
     }

@@ -190,5 +190,49 @@ TEST(ModelBatch, ALanesAnswerDoesNotDependOnItsBatch) {
   }
 }
 
+// The same for batches like a frame's: runs of views 0.06 deg apart (a 1280x720 frame's pixels),
+// which the thesis texture and Nielsen's table answer per cell or per node pair when every lane
+// shares one (or two) of them, and lane by lane otherwise. Each lane's bits must be those of the
+// lane answered alone, on every path: rows sweeping the azimuth (crossing texel columns), columns
+// sweeping the zenith through the horizon (crossing rows and the sky/ground tables), and a
+// diagonal.
+TEST(ModelBatch, FrameLikeRunsGiveEveryLaneTheBitsOfTheLaneAlone) {
+  struct Sweep {
+    double zenith0_deg, azimuth0_deg, dzenith_deg, dazimuth_deg;
+  };
+  const std::vector<Sweep> sweeps = {{60.0, 10.0, 0.0, 0.06}, {88.7, 170.0, 0.0, 0.06}, {95.0, 30.0, 0.0, 0.06},
+                                     {80.0, 45.0, 0.06, 0.0},  {30.0, 300.0, 0.04, 0.05}};
+  int lanes_compared = 0;
+  for (const char* name : {"hoffman-preetham", "nielsen", "preetham", "thesis"}) {
+    bool refused = false;
+    const auto model = prepared({name, 1500.0, 70.0, 3.0}, refused);
+    ASSERT_FALSE(refused) << name;
+    for (const Sweep& w : sweeps) {
+      ViewBatch run;
+      for (int i = 0; i < ViewBatch::kCapacity; ++i) {
+        const double t = (w.zenith0_deg + i * w.dzenith_deg) * kDeg, p = (w.azimuth0_deg + i * w.dazimuth_deg) * kDeg;
+        const glm::vec3 d = glm::normalize(glm::vec3(glm::dvec3(std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t))));
+        run.push(d.x, d.y, d.z, kLengths_m[static_cast<std::size_t>(i / 37) % kLengths_m.size()]);
+      }
+      RgbBatch sky_run, t_run, s_run;
+      model->sky_radiance_batch(run, sky_run);
+      model->segment_batch(run, t_run, s_run);
+      for (int i = 0; i < run.count; ++i) {
+        ViewBatch one;
+        one.push(run.x[i], run.y[i], run.z[i], run.length_m[i]);
+        one.pad();
+        RgbBatch sky, t, s;
+        model->sky_radiance_batch(one, sky);
+        model->segment_batch(one, t, s);
+        ASSERT_EQ(sky.at(0), sky_run.at(i)) << name << " sweep from " << w.zenith0_deg << ", " << w.azimuth0_deg << " lane " << i;
+        ASSERT_EQ(t.at(0), t_run.at(i)) << name << " lane " << i;
+        ASSERT_EQ(s.at(0), s_run.at(i)) << name << " lane " << i;
+        ++lanes_compared;
+      }
+    }
+  }
+  EXPECT_EQ(lanes_compared, 4 * 5 * ViewBatch::kCapacity);
+}
+
 }  // namespace
 }  // namespace skyrender
