@@ -9,6 +9,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/radiative/ray_integrator.h"
+#include "core/radiative/spectral_clones.h"
 
 namespace skyrender {
 namespace {
@@ -139,6 +140,19 @@ void add_scaled(ScatteringTables& to, const ScatteringTables& from, const FloatS
     for (std::size_t i = b.begin(); i < b.end(); ++i) add(to.aerosol[i], from.aerosol[i]);
   });
   for (std::size_t i = 0; i < from.sky_irradiance.size(); ++i) add(to.sky_irradiance[i], from.sky_irradiance[i]);
+}
+
+// sum over q < nq, k < nk of kernel[q * q_stride + k] L[q * nk + k]: one outgoing direction's aerosol
+// convolution (OrderSolver::solve), in this order.
+SKYRENDER_SPECTRAL_CLONES
+FloatSpectrum convolve(const float* kernel, std::size_t q_stride, const FloatSpectrum* L, int nq, int nk) {
+  FloatSpectrum a(0.0f);
+  for (int q = 0; q < nq; ++q) {
+    const float* kk = kernel + static_cast<std::size_t>(q) * q_stride;
+    const FloatSpectrum* lq = L + static_cast<std::size_t>(q) * nk;
+    for (int k = 0; k < nk; ++k) a.add_scaled(lq[k], kk[k]);
+  }
+  return a;
 }
 
 class OrderSolver {
@@ -314,12 +328,8 @@ class OrderSolver {
         const double mo = grid_.mu_at(o), so = std::sqrt(std::max(0.0, 1.0 - mo * mo));
         for (int l = 0; l < n_.phi; ++l) {
           const double nu_ol = mo * mu_s + so * ss * std::cos(grid_.phi_at(l));
-          FloatSpectrum a(0.0f);
-          for (int q = 0; q < nq; ++q) {
-            const float* kk = &k2[((static_cast<std::size_t>(o) * nq + q) * n_.phi + l) * (half + 1)];
-            const FloatSpectrum* lq = &L[static_cast<std::size_t>(q) * (half + 1)];
-            for (int k = 0; k <= half; ++k) a.add_scaled(lq[k], kk[k]);
-          }
+          const FloatSpectrum a = convolve(&k2[(static_cast<std::size_t>(o) * nq * n_.phi + l) * (half + 1)],
+                                           static_cast<std::size_t>(n_.phi) * (half + 1), L.data(), nq, half + 1);
           t.aerosol[(node * n_.mu + o) * n_.phi + l] = a * static_cast<float>(1.0 / aerosol_interpolation_shape(g_, nu_ol));
         }
       }

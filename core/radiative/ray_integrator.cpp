@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/radiative/spectral_clones.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
@@ -138,6 +139,7 @@ DensityLookup RayIntegrator::density_lookup(double r_m, double mu, double mu_s, 
   return at;
 }
 
+SKYRENDER_SPECTRAL_CLONES
 FloatSpectrum RayIntegrator::scattering_density(const ScatteringTables& field, const DensityLookup& at) const {
   const TableSizes& n = grid_.sizes();
   // Strides of the tables: moments [r][mu_s], aerosol [r][mu_s][mu][phi].
@@ -227,7 +229,7 @@ OpticalColumns RayIntegrator::columns_between(const RaySetup& s, double a, doubl
 }
 
 template <class Step>
-bool RayIntegrator::march(const RaySetup& s, Step&& step) const {
+SKYRENDER_ALWAYS_INLINE inline bool RayIntegrator::march(const RaySetup& s, Step&& step) const {
   OpticalColumns col_a;
   double t_a = 0.0;
   for (std::size_t piece = 0; piece + 1 < s.breaks.size(); ++piece) {
@@ -259,6 +261,7 @@ bool RayIntegrator::march(const RaySetup& s, Step&& step) const {
   return false;
 }
 
+SKYRENDER_SPECTRAL_CLONES
 RayAnswer RayIntegrator::integrate(double r_in, double mu_in, double mu_s_in, double nu_in, double length_m,
                                    const LightSources& src, bool include_ground, const RayStepObserver* observer,
                                    const std::vector<double>* stops) const {
@@ -283,7 +286,7 @@ RayAnswer RayIntegrator::integrate(double r_in, double mu_in, double mu_s_in, do
   // the transmittance T(0, t) goes to *trans_out if asked for. Why optional: single scattering
   // needs T only through T(0, t) T_sun, one exponential, so the middle nodes of its intervals
   // (whose T no one reads) skip the other.
-  auto eval = [&](double t, const OpticalColumns& col, bool lit, FloatSpectrum* trans_out) {
+  auto eval = [&](double t, const OpticalColumns& col, bool lit, FloatSpectrum* trans_out) SKYRENDER_ALWAYS_INLINE {
     const double rt = std::max(s.radius_at(t), Rg_);
     const double mut = std::clamp((r * mu + t) / rt, -1.0, 1.0);
     const double must = std::clamp((r * mu_s + t * nu) / rt, -1.0, 1.0);
@@ -306,7 +309,8 @@ RayAnswer RayIntegrator::integrate(double r_in, double mu_in, double mu_s_in, do
   FloatSpectrum trans_a(1.0f), f_a(0.0f), trans_b;
   bool lit_a = true, have_f_a = false;
   const bool stopped = march(s, [&](double t_a, double t_m, double t_b, const OpticalColumns& col_a,
-                                    const OpticalColumns& col_m, const OpticalColumns& col_b, bool lit) {
+                                    const OpticalColumns& col_m, const OpticalColumns& col_b, bool lit)
+                                    SKYRENDER_ALWAYS_INLINE {
     if (!have_f_a || lit != lit_a) f_a = eval(t_a, col_a, lit, &trans_a);
     const FloatSpectrum f_m = eval(t_m, col_m, lit, nullptr);
     const FloatSpectrum f_b = eval(t_b, col_b, lit, &trans_b);
@@ -366,10 +370,11 @@ TracedRay RayIntegrator::trace(double r_in, double mu_in, double mu_s_in, double
   return ray;
 }
 
+SKYRENDER_SPECTRAL_CLONES
 FloatSpectrum RayIntegrator::read(const TracedRay& ray, const std::vector<TracedNode>& nodes, const LightSources& src) const {
   const bool field = src.field && src.field->has_multiple_scattering();
   // f = T(0, t) J(t) at a node, and its transmittance T.
-  auto value = [&](const TracedNode& n, FloatSpectrum& transmittance) {
+  auto value = [&](const TracedNode& n, FloatSpectrum& transmittance) SKYRENDER_ALWAYS_INLINE {
     transmittance = exp_neg(optical_depth_f(n.molecular_m, n.aerosol_m, n.ozone_m));
     return field ? scattering_density(*src.field, n.at) * transmittance : FloatSpectrum(0.0f);
   };
