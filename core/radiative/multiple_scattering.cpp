@@ -3,6 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
 #include <vector>
 
 #include <tbb/blocked_range.h>
@@ -155,81 +160,140 @@ FloatSpectrum convolve(const float* kernel, std::size_t q_stride, const FloatSpe
   return a;
 }
 
+// The incoming zenith quadrature and the aerosol kernels of every radius of the tables.
+struct AerosolKernels {
+  std::vector<ZenithQuadrature> quad;       // [r]
+  std::vector<std::vector<float>> kernels;  // [r][o][q][l][k], below
+  std::size_t bytes() const {
+    std::size_t b = 0;
+    for (const std::vector<float>& k : kernels) b += k.size() * sizeof(float);
+    return b;
+  }
+};
+
+// n: the tables' sizes (outputs); qn: the incoming quadrature's sizes (its quad_* fields);
+// ground_crowding: the exponent of its ground segment (1 = Gauss-Legendre, zenith_quadrature).
+AerosolKernels build_aerosol_kernels(const Atmosphere& atm, const TableGrid& grid, const TableSizes& n, const TableSizes& qn,
+                                     double ground_crowding) {
+  const int half = qn.quad_phi / 2;
+  AerosolKernels out;
+  out.quad.resize(n.r);
+  out.kernels.resize(n.r);
+  // One radius per task (each writes only its own quadrature and kernel): deterministic.
+  tbb::parallel_for(0, n.r, [&](int i) {
+    const double r = grid.r_at(i);
+    const double mu_h = i == 0 ? 0.0 : -std::sqrt(std::max(0.0, 1.0 - std::pow(atm.ground_radius_m() / r, 2)));
+    out.quad[i] = zenith_quadrature(qn, mu_h, ground_crowding);
+    // Aerosol kernel per outgoing direction (zenith node o, azimuth node l), incoming zenith node q
+    // and incoming azimuth pair +-phi_k (L is even in azimuth):
+    //   K2[o][q][l][k] = integral of P(o . w) over the cells of (q, +phi_k) and (q, -phi_k),
+    // a cell spanning its Gauss-Legendre weight in mu (the weights tile the segment) and 2 pi / N in
+    // azimuth. Cells within 40 deg of o, where the Cornette-Shanks peak varies within a cell, are
+    // integrated on 6 x 6 sub-samples, the others by their centre. The cells then hold P's integral
+    // to within 2 % (full quadrature) or 10 % (the coarse one of orders >= 3), and what they miss is
+    // put back in proportion below (measured at T = 10, order 2: renormalising or not, or 16 x 16
+    // sub-samples everywhere, changes the sky radiance by < 0.3 %).
+    const ZenithQuadrature& zq = out.quad[i];
+    const int nq = static_cast<int>(zq.mu.size());
+    const std::vector<double>& lo = zq.lo;
+    const std::vector<double>& hi = zq.hi;
+    const double dphi = 2.0 * kPi / qn.quad_phi;
+    constexpr int kSub = 6;
+    std::vector<float> k2(static_cast<std::size_t>(n.mu) * nq * n.phi * (half + 1));
+    for (int o = 0; o < n.mu; ++o) {
+      const double mo = grid.mu_at(o), so = std::sqrt(std::max(0.0, 1.0 - mo * mo));
+      for (int l = 0; l < n.phi; ++l) {
+        const double phi_o = grid.phi_at(l);
+        for (int q = 0; q < nq; ++q) {
+          for (int k = 0; k <= half; ++k) {
+            double v = 0.0;
+            for (int sign : {1, -1}) {
+              if (sign < 0 && (k == 0 || k == half)) continue;
+              const double phi_k = sign * dphi * k;
+              const double sq = std::sqrt(std::max(0.0, 1.0 - zq.mu[q] * zq.mu[q]));
+              const double c = mo * zq.mu[q] + so * sq * std::cos(phi_o - phi_k);
+              if (c < std::cos(40.0 * kPi / 180.0)) {
+                v += zq.w[q] * atm.aerosol_phase(c);
+                continue;
+              }
+              // The sub-samples' azimuth cosines, once per cell rather than once per sub-sample.
+              std::array<double, kSub> cos_sub;
+              for (int b = 0; b < kSub; ++b) cos_sub[b] = std::cos(phi_o - (phi_k + dphi * ((b + 0.5) / kSub - 0.5)));
+              for (int a = 0; a < kSub; ++a) {
+                const double m = lo[q] + (hi[q] - lo[q]) * (a + 0.5) / kSub, sm = std::sqrt(std::max(0.0, 1.0 - m * m));
+                for (int b = 0; b < kSub; ++b)
+                  v += (hi[q] - lo[q]) * dphi / (kSub * kSub) * atm.aerosol_phase(mo * m + so * sm * cos_sub[b]);
+              }
+            }
+            k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k] = static_cast<float>(v);
+          }
+        }
+        // What the cells still miss is put back in proportion (see above).
+        double norm = 0.0;
+        for (int q = 0; q < nq; ++q)
+          for (int k = 0; k <= half; ++k) norm += k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k];
+        for (int q = 0; q < nq; ++q)
+          for (int k = 0; k <= half; ++k)
+            k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k] /= static_cast<float>(norm);
+      }
+    }
+    out.kernels[i] = std::move(k2);
+  });
+  return out;
+}
+
+// build_aerosol_kernels() through a cache. Why: they depend on the geometry (radii), the table sizes
+// and the aerosol's asymmetry g, not on the turbidity, and cost ~0.5 s of CPU per precomputation (its
+// two solvers; T = 3: 9.58 s built, 9.07 s cached), so a bake's eight turbidities build them once. The key spells out every input;
+// the entries (11 MB at the default sizes) stay for the process, the oldest dropped beyond
+// kKernelCacheBytes. Built outside the lock (two solvers starting together may both build the same
+// entry; the first stored is kept, and both are the same values): a thread never waits on another's
+// build, whose tbb::parallel_for could otherwise steal a task that waits on the lock.
+constexpr std::size_t kKernelCacheBytes = 64u << 20;
+
+std::shared_ptr<const AerosolKernels> shared_aerosol_kernels(const Atmosphere& atm, const TableGrid& grid,
+                                                             const TableSizes& n, const TableSizes& qn,
+                                                             double ground_crowding) {
+  struct Entry {
+    std::string key;
+    std::shared_ptr<const AerosolKernels> kernels;
+  };
+  static std::mutex mutex;
+  static std::deque<Entry> cache;  // oldest first
+  char key[256];
+  std::snprintf(key, sizeof key, "Rg=%.17g Rt=%.17g g=%.17g crowding=%.17g r=%d mu=%d phi=%d quad=%d,%d,%d,%d",
+                atm.ground_radius_m(), atm.top_radius_m(), atm.parameters().aerosol_g, ground_crowding, n.r, n.mu, n.phi,
+                qn.quad_up, qn.quad_limb, qn.quad_down, qn.quad_phi);
+  {
+    const std::lock_guard lock(mutex);
+    for (const Entry& e : cache)
+      if (e.key == key) return e.kernels;
+  }
+  auto built = std::make_shared<const AerosolKernels>(build_aerosol_kernels(atm, grid, n, qn, ground_crowding));
+  const std::lock_guard lock(mutex);
+  for (const Entry& e : cache)
+    if (e.key == key) return e.kernels;
+  cache.push_back({key, built});
+  std::size_t total = 0;
+  for (const Entry& e : cache) total += e.kernels->bytes();
+  while (cache.size() > 1 && total > kKernelCacheBytes) {
+    total -= cache.front().kernels->bytes();
+    cache.pop_front();
+  }
+  return built;
+}
+
 class OrderSolver {
  public:
-  // n: the tables' sizes (outputs); qn: the incoming quadrature's sizes (its quad_* fields);
-  // ground_crowding: the exponent of its ground segment (1 = Gauss-Legendre, zenith_quadrature).
+  // n, qn, ground_crowding: as build_aerosol_kernels().
   OrderSolver(const Atmosphere& atm, const TableSizes& n, const TableSizes& qn, double ground_crowding)
       : atm_(atm),
         n_(n),
         qn_(qn),
         grid_(n, atm.ground_radius_m(), atm.top_radius_m()),
         rays_(atm, grid_, kInternalStepScale),
-        g_(atm.parameters().aerosol_g) {
-    const int half = qn.quad_phi / 2;
-    quad_.resize(n.r);
-    kernels_.resize(n.r);
-    // One radius per task (each writes only its own quadrature and kernel): deterministic.
-    tbb::parallel_for(0, n.r, [&](int i) {
-      const double r = grid_.r_at(i);
-      const double mu_h = i == 0 ? 0.0 : -std::sqrt(std::max(0.0, 1.0 - std::pow(atm.ground_radius_m() / r, 2)));
-      quad_[i] = zenith_quadrature(qn, mu_h, ground_crowding);
-      // Aerosol kernel per outgoing direction (zenith node o, azimuth node l), incoming zenith node q
-      // and incoming azimuth pair +-phi_k (L is even in azimuth):
-      //   K2[o][q][l][k] = integral of P(o . w) over the cells of (q, +phi_k) and (q, -phi_k),
-      // a cell spanning its Gauss-Legendre weight in mu (the weights tile the segment) and 2 pi / N in
-      // azimuth. Cells within 40 deg of o, where the Cornette-Shanks peak varies within a cell, are
-      // integrated on 6 x 6 sub-samples, the others by their centre. The cells then hold P's integral
-      // to within 2 % (full quadrature) or 10 % (the coarse one of orders >= 3), and what they miss is
-      // put back in proportion below (measured at T = 10, order 2: renormalising or not, or 16 x 16
-      // sub-samples everywhere, changes the sky radiance by < 0.3 %).
-      const ZenithQuadrature& zq = quad_[i];
-      const int nq = static_cast<int>(zq.mu.size());
-      const std::vector<double>& lo = zq.lo;
-      const std::vector<double>& hi = zq.hi;
-      const double dphi = 2.0 * kPi / qn.quad_phi;
-      constexpr int kSub = 6;
-      std::vector<float> k2(static_cast<std::size_t>(n.mu) * nq * n.phi * (half + 1));
-      for (int o = 0; o < n.mu; ++o) {
-        const double mo = grid_.mu_at(o), so = std::sqrt(std::max(0.0, 1.0 - mo * mo));
-        for (int l = 0; l < n.phi; ++l) {
-          const double phi_o = grid_.phi_at(l);
-          for (int q = 0; q < nq; ++q) {
-            for (int k = 0; k <= half; ++k) {
-              double v = 0.0;
-              for (int sign : {1, -1}) {
-                if (sign < 0 && (k == 0 || k == half)) continue;
-                const double phi_k = sign * dphi * k;
-                const double sq = std::sqrt(std::max(0.0, 1.0 - zq.mu[q] * zq.mu[q]));
-                const double c = mo * zq.mu[q] + so * sq * std::cos(phi_o - phi_k);
-                if (c < std::cos(40.0 * kPi / 180.0)) {
-                  v += zq.w[q] * atm.aerosol_phase(c);
-                  continue;
-                }
-                // The sub-samples' azimuth cosines, once per cell rather than once per sub-sample.
-                std::array<double, kSub> cos_sub;
-                for (int b = 0; b < kSub; ++b) cos_sub[b] = std::cos(phi_o - (phi_k + dphi * ((b + 0.5) / kSub - 0.5)));
-                for (int a = 0; a < kSub; ++a) {
-                  const double m = lo[q] + (hi[q] - lo[q]) * (a + 0.5) / kSub, sm = std::sqrt(std::max(0.0, 1.0 - m * m));
-                  for (int b = 0; b < kSub; ++b)
-                    v += (hi[q] - lo[q]) * dphi / (kSub * kSub) * atm.aerosol_phase(mo * m + so * sm * cos_sub[b]);
-                }
-              }
-              k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k] = static_cast<float>(v);
-            }
-          }
-          // What the cells still miss is put back in proportion (see above).
-          double norm = 0.0;
-          for (int q = 0; q < nq; ++q)
-            for (int k = 0; k <= half; ++k) norm += k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k];
-          for (int q = 0; q < nq; ++q)
-            for (int k = 0; k <= half; ++k)
-              k2[((static_cast<std::size_t>(o) * nq + q) * n.phi + l) * (half + 1) + k] /= static_cast<float>(norm);
-        }
-      }
-      kernels_[i] = std::move(k2);
-    });
-  }
+        g_(atm.parameters().aerosol_g),
+        kernels_(shared_aerosol_kernels(atm, grid_, n, qn, ground_crowding)) {}
 
   // A node of the tables (radius index i = node / n_.mu_s, sun index node % n_.mu_s) and its
   // zenith quadrature, as both trace_rays() and solve() walk them.
@@ -244,7 +308,7 @@ class OrderSolver {
     g.r = grid_.r_at(g.i);
     g.mu_s = grid_.mu_s_at(static_cast<int>(node % n_.mu_s));
     g.sin_s = std::sqrt(std::max(0.0, 1.0 - g.mu_s * g.mu_s));
-    g.zq = &quad_[g.i];
+    g.zq = &kernels_->quad[g.i];
     g.nq = static_cast<int>(g.zq->mu.size());
     return g;
   }
@@ -323,7 +387,7 @@ class OrderSolver {
       // Aerosol convolution A_M[o][l] = sum_q sum_k K2[o][q][l][k] L[q][k], stored as A_M / S(nu_ol),
       // nu_ol the cosine of the angle between the node's outgoing direction and the sun (the view
       // rays interpolate what is stored, which must be smooth: scattering_tables.h).
-      const std::vector<float>& k2 = kernels_[i];
+      const std::vector<float>& k2 = kernels_->kernels[i];
       for (int o = 0; o < n_.mu; ++o) {
         const double mo = grid_.mu_at(o), so = std::sqrt(std::max(0.0, 1.0 - mo * mo));
         for (int l = 0; l < n_.phi; ++l) {
@@ -346,9 +410,8 @@ class OrderSolver {
   TableSizes n_, qn_;
   TableGrid grid_;
   RayIntegrator rays_;
-  std::vector<ZenithQuadrature> quad_;
-  std::vector<std::vector<float>> kernels_;
   double g_;  // the aerosol asymmetry, for the interpolation shape S
+  std::shared_ptr<const AerosolKernels> kernels_;
 };
 
 }  // namespace
