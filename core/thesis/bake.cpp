@@ -156,24 +156,36 @@ ThesisLut bake_lut(const BakeConfig& config, const SkySource& source, int thread
   const std::size_t chains = g.turbidities.size();
   std::atomic<std::size_t> done{0};
   std::mutex progress_mutex;
+  const std::size_t layers = g.layer_altitudes_m.size(), suns = g.sun_zeniths_deg.size();
   auto run_chain = [&](std::size_t t) {
     std::unique_ptr<AtmosphereModel> model = source.make(g.turbidities[t]);
-    for (std::size_t layer = 0; layer < g.layer_altitudes_m.size(); ++layer) {
-      // The first sun zenith of a layer starts from the layer below's.
-      const LutCell* previous = layer > 0 ? &lut.cells[lut.index(layer - 1, t, 0)] : nullptr;
-      for (std::size_t s = 0; s < g.sun_zeniths_deg.size(); ++s) {
-        const SkyConditions cond{g.layer_altitudes_m[layer], g.sun_zeniths_deg[s] * kDeg, g.turbidities[t]};
-        const SkyMap map = simulate_sky_map(*model, cond, config.directions, config.horizon_mapping);
-        LutCell& cell = lut.cells[lut.index(layer, t, s)];
-        cell = fit_sky_map(map, previous, cell_name(cond.observer_altitude_m, cond.turbidity, g.sun_zeniths_deg[s]));
-        previous = &cell;
-        const std::size_t n = ++done;
-        if (progress) {
-          std::lock_guard lock(progress_mutex);
-          progress(n, g.cell_count());
-        }
+    // Every map of the chain first, on this thread: a model is prepared for one set of conditions
+    // at a time, and the maps are a small part of a chain (~0.3 s of CPU against ~3 s for its fits).
+    std::vector<SkyMap> maps(layers * suns);
+    for (std::size_t layer = 0; layer < layers; ++layer)
+      for (std::size_t s = 0; s < suns; ++s)
+        maps[layer * suns + s] = simulate_sky_map(*model, {g.layer_altitudes_m[layer], g.sun_zeniths_deg[s] * kDeg, g.turbidities[t]},
+                                                  config.directions, config.horizon_mapping);
+    model.reset();  // the solver's tables are no longer needed
+    auto fit_cell = [&](std::size_t layer, std::size_t s, const LutCell* previous) {
+      LutCell& cell = lut.cells[lut.index(layer, t, s)];
+      cell = fit_sky_map(maps[layer * suns + s], previous, cell_name(g.layer_altitudes_m[layer], g.turbidities[t], g.sun_zeniths_deg[s]));
+      const std::size_t n = ++done;
+      if (progress) {
+        std::lock_guard lock(progress_mutex);
+        progress(n, g.cell_count());
       }
-    }
+    };
+    // Each fit starts from its neighbour's solution: the first sun zenith of a layer from the layer
+    // below's, the others from the previous sun zenith of their layer. So the first column is a
+    // chain through the layers, and then each layer's row is a chain of its own: the rows are fitted
+    // in parallel (a chain's fits would otherwise run on one core, and the last chain's leave the
+    // other idle). Every fit gets the start it had in a walk layer by layer: the same cells.
+    for (std::size_t layer = 0; layer < layers; ++layer)
+      fit_cell(layer, 0, layer > 0 ? &lut.cells[lut.index(layer - 1, t, 0)] : nullptr);
+    tbb::parallel_for(std::size_t{0}, layers, [&](std::size_t layer) {
+      for (std::size_t s = 1; s < suns; ++s) fit_cell(layer, s, &lut.cells[lut.index(layer, t, s - 1)]);
+    });
   };
   const int concurrency = threads > 0 ? threads : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(concurrency);

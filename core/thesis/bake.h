@@ -5,10 +5,12 @@
 // error in a ThesisLut.
 //
 // Parallel over chains of cells: one chain is one turbidity (the reference solver precomputes its
-// tables per atmosphere, so one source model serves a whole chain), walked layer by layer in
-// increasing sun zenith so that each fit also starts from its neighbour's solution, which keeps
-// the coefficients smooth along the axis that is interpolated. Every chain is computed the same
-// way whatever the thread that runs it, so the LUT's bytes do not depend on the thread count.
+// tables per atmosphere, so one source model serves a whole chain). Each fit also starts from its
+// neighbour's solution, which keeps the coefficients smooth along the axis that is interpolated:
+// a layer's first sun zenith from the layer below's, the others from the previous sun zenith of
+// their layer (so, after the first column, a chain's layers are fitted in parallel). Every cell
+// gets the same start whatever the thread that runs it, so the LUT's bytes do not depend on the
+// thread count.
 #include <cstddef>
 #include <functional>
 #include <memory>
