@@ -4,6 +4,8 @@
 // auto-vectoriser gives up on these loops (branches, int <-> float bit tricks, sqrt with errno),
 // and SSE's add/mul/div/sqrt round exactly like their scalar forms, so a lane's bits are those of
 // the same float expression written for one value. A plain four-float fallback elsewhere.
+// Its eight-lane AVX2 twin is Float8 (float8.h); which of the two a build's kernels use is FloatV
+// (float_lanes.h). The texture gather of the thesis model works on Float4 at either width.
 //
 // Masks are Float4 too (all ones / all zeros per lane, from the comparisons); select(m, a, b) takes
 // a where m is set, b elsewhere.
