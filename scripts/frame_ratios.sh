@@ -1,0 +1,24 @@
+#!/bin/bash
+# Model frame ratios to `none`, interleaved: each round runs every model's BM_Frame/<model>/<threads>
+# (bench/render_bench.cpp: the demo's first frame, 1280x720, shadows on, no rebuild) once, in one
+# process, so that the machine's drifts (a `none` frame varies 81-90 ms between runs minutes apart
+# here) hit all models of a round alike; the ratio is taken per round and its median reported.
+#   THREADS=1 ROUNDS=7 scripts/frame_ratios.sh   (BIN= another render_bench)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${BIN:-build/bench/render_bench}; threads=${THREADS:-1}; rounds=${ROUNDS:-5}
+for r in $(seq $rounds); do
+  $bin --benchmark_filter="BM_Frame/(none|thesis|hoffman_preetham|nielsen|preetham)/$threads/" --benchmark_min_time=0.3 2>&1 | grep "^BM_Frame" | awk '{print $1, $2}'
+done | python3 -c "
+import sys, collections, statistics
+rounds=[]; cur={}
+for l in sys.stdin:
+    n,t=l.split(); m=n.split('/')[1]
+    if m in cur: rounds.append(cur); cur={}
+    cur[m]=float(t)
+rounds.append(cur)
+for m in ['hoffman_preetham','nielsen','preetham','thesis']:
+    rs=[r[m]/r['none'] for r in rounds if m in r and 'none' in r]
+    print(f'{m:18s} ratio median {statistics.median(rs):.3f}  min {min(rs):.3f} max {max(rs):.3f}  (n={len(rs)})')
+print('none ms', [r.get('none') for r in rounds])
+"
