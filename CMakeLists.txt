@@ -75,7 +75,7 @@ if(NOT OpenColorIO_FOUND)
   add_library(OpenColorIO::OpenColorIO ALIAS PkgConfig::OCIO)
 endif()
 
-# The source root is the include root: #include "core/models/atmosphere_model.h".
+# The source root is the include root: #include "core/sky/atmosphere_model.h".
 include_directories(${PROJECT_SOURCE_DIR})
 # Data files (configs/) are found relative to the executable's source tree at build time only
 # for tests; the executable embeds what it needs (default scene, OCIO config, shipped LUT path).

@@ -8,9 +8,10 @@
 #include <memory>
 #include <vector>
 
-#include "core/thesis/bake.h"
-#include "core/thesis/bake_config.h"
-#include "core/thesis/reference_sky_source.h"
+#include "core/bake/bake.h"
+#include "core/bake/bake_config.h"
+#include "core/bake/reference_sky_source.h"
+#include "core/common/math_constants.h"
 
 namespace {
 
@@ -29,7 +30,6 @@ int main(int argc, char** argv) {
   if (turbidities.empty()) turbidities = {3.0, 10.0};
   const BakeConfig config = parse_bake_config(std::string(default_bake_config_yaml()), kDefaultBakeConfigName);
   const LutGrid& g = config.grid;
-  constexpr double kDeg = 3.14159265358979323846 / 180.0;
   for (double T : turbidities) {
     const double p0 = cpu_s(CLOCK_PROCESS_CPUTIME_ID), w0 = cpu_s(CLOCK_MONOTONIC);
     std::unique_ptr<AtmosphereModel> model = make_reference_sky_source(config.atmosphere, T);
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
       const LutCell* previous = layer > 0 ? &cells[(layer - 1) * g.sun_zeniths_deg.size()] : nullptr;
       for (double sun_deg : g.sun_zeniths_deg) {
         const double t0 = cpu_s(CLOCK_THREAD_CPUTIME_ID);
-        const SkyMap map = simulate_sky_map(*model, {g.layer_altitudes_m[layer], sun_deg * kDeg, T}, config.directions,
+        const SkyMap map = simulate_sky_map(*model, {g.layer_altitudes_m[layer], sun_deg * kDegToRad, T}, config.directions,
                                             config.horizon_mapping);
         const double t1 = cpu_s(CLOCK_THREAD_CPUTIME_ID);
         cells.push_back(fit_sky_map(map, previous, "bench"));

@@ -11,10 +11,11 @@
 
 #include <benchmark/benchmark.h>
 
-#include "core/models/hoffman_preetham_model.h"
-#include "core/models/nielsen_model.h"
-#include "core/models/none_model.h"
-#include "core/models/preetham_model.h"
+#include "core/common/math_constants.h"
+#include "core/sky/analytic/hoffman_preetham_model.h"
+#include "core/sky/analytic/nielsen_model.h"
+#include "core/sky/none_model.h"
+#include "core/sky/analytic/preetham_model.h"
 
 namespace skyrender {
 namespace {
@@ -52,7 +53,7 @@ std::unique_ptr<AtmosphereModel> make(int which) {
 SkyConditions frame_conditions() {
   SkyConditions c;
   c.observer_altitude_m = 1000.0;
-  c.sun_zenith_rad = 40.0 * 3.14159265358979323846 / 180.0;
+  c.sun_zenith_rad = 40.0 * kPi / 180.0;
   c.turbidity = 3.0;
   return c;
 }

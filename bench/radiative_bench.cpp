@@ -6,14 +6,14 @@
 #include <benchmark/benchmark.h>
 #include <tbb/parallel_for.h>
 
+#include "core/common/math_constants.h"
 #include "core/radiative/multiple_scattering.h"
-#include "core/radiative/reference_model.h"
+#include "core/sky/reference/reference_model.h"
 #include "core/radiative/reference_solver.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 const ReferenceSolver& solver() {
   static const std::unique_ptr<ReferenceSolver> s = [] {
@@ -41,13 +41,13 @@ BENCHMARK(BM_PrecomputeOneTurbidity)->Arg(3)->Arg(10)->Unit(benchmark::kSecond)-
 void BM_SkyMap271(benchmark::State& state) {
   const ReferenceSolver& s = solver();
   const double r = s.atmosphere().ground_radius_m() + static_cast<double>(state.range(0));
-  const double ts = 60 * kDeg, mu_s = std::cos(ts);
+  const double ts = 60 * kDegToRad, mu_s = std::cos(ts);
   std::vector<Spectrum> out(271);
   for (auto _ : state) {
     tbb::parallel_for(0, 10, [&](int ring) {
-      const double th = ring * 10 * kDeg;
+      const double th = ring * 10 * kDegToRad;
       for (int k = 0; k < (ring == 0 ? 1 : 30); ++k) {
-        const double ph = k * 12 * kDeg;
+        const double ph = k * 12 * kDegToRad;
         const double nu = std::cos(th) * mu_s + std::sin(th) * std::sin(ts) * std::cos(ph);
         out[ring == 0 ? 0 : 1 + (ring - 1) * 30 + k] = s.sky_radiance(r, std::cos(th), mu_s, nu);
       }
@@ -64,7 +64,7 @@ void BM_ExactSkyRadiance(benchmark::State& state) {
   const double r = s.atmosphere().ground_radius_m() + 2000.0;
   int i = 0;
   for (auto _ : state) {
-    const double th = (i++ % 170) * kDeg;
+    const double th = (i++ % 170) * kDegToRad;
     benchmark::DoNotOptimize(s.sky_radiance(r, std::cos(th), 0.5, 0.3));
   }
 }
@@ -75,10 +75,10 @@ void BM_PrepareFrame(benchmark::State& state) {
   AtmosphereParameters p;
   ReferenceModel m(p, ReferenceModelSettings{});
   double sun = 40.0;
-  m.prepare({1000.0, sun * kDeg, 3.0});
+  m.prepare({1000.0, sun * kDegToRad, 3.0});
   for (auto _ : state) {
     sun += 0.01;
-    m.prepare({1000.0, sun * kDeg, 3.0});
+    m.prepare({1000.0, sun * kDegToRad, 3.0});
   }
 }
 BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond);
@@ -86,7 +86,7 @@ BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond);
 // Per-pixel reads after prepare(): sky radiance and a segment, single thread.
 void BM_PixelSkyRadiance(benchmark::State& state) {
   static ReferenceModel m(AtmosphereParameters{}, ReferenceModelSettings{});
-  m.prepare({1000.0, 40 * kDeg, 3.0});
+  m.prepare({1000.0, 40 * kDegToRad, 3.0});
   int i = 0;
   for (auto _ : state) {
     const double th = (i % 1000) * 0.00314, ph = (i / 1000 % 100) * 0.0628;
@@ -98,7 +98,7 @@ BENCHMARK(BM_PixelSkyRadiance)->Unit(benchmark::kNanosecond);
 
 void BM_PixelSegment(benchmark::State& state) {
   static ReferenceModel m(AtmosphereParameters{}, ReferenceModelSettings{});
-  m.prepare({1000.0, 40 * kDeg, 3.0});
+  m.prepare({1000.0, 40 * kDegToRad, 3.0});
   int i = 0;
   for (auto _ : state) {
     const double th = 1.5 + (i % 1000) * 0.0005, ph = (i / 1000 % 100) * 0.0628;

@@ -27,7 +27,7 @@
 
 #include "core/common/earth.h"
 #include "raytrace/embree_scene.h"
-#include "raytrace/heightfield.h"
+#include "core/terrain/heightfield.h"
 #include "raytrace/terrain_tracer.h"
 
 namespace skyrender {
@@ -35,7 +35,7 @@ namespace {
 
 constexpr int kWidth = 1280, kHeight = 720, kTile = 4;
 constexpr double kHorizontalFov_deg = 60.0, kPitch_deg = -2.0, kCameraAboveGround_m = 1000.0;
-constexpr double kDegToRad = earth::kPi / 180.0;
+constexpr double kDegToRad = kPi / 180.0;
 
 const Heightfield& default_terrain() {
   static const Heightfield terrain = make_fbm_heightfield(FbmSettings{});

@@ -27,7 +27,7 @@
 #include "core/config/scene_loader.h"
 #include "core/output/display_encoder.h"
 #include "core/output/image_writers.h"
-#include "core/registry/model_registry.h"
+#include "core/sky/model_registry.h"
 #include "core/render/frame_renderer.h"
 #include "core/scene/flight_path.h"
 #include "core/shade/reference_lighting.h"

@@ -11,20 +11,18 @@
 #include <benchmark/benchmark.h>
 
 #include "core/common/atomic_file.h"
-#include "core/models/none_model.h"
-#include "core/thesis/bake.h"
-#include "core/thesis/lut_file.h"
-#include "core/thesis/synthetic_sky_model.h"
-#include "core/thesis/thesis_model.h"
-#ifdef SKYRENDER_HAVE_REFERENCE_MODEL
-#include "core/thesis/reference_sky_source.h"
-#endif
+#include "core/common/math_constants.h"
+#include "core/sky/none_model.h"
+#include "core/bake/bake.h"
+#include "core/sky/perez_lut/lut_file.h"
+#include "core/bake/synthetic_sky_model.h"
+#include "core/sky/perez_lut/thesis_model.h"
+#include "core/bake/reference_sky_source.h"
 
 namespace skyrender {
 namespace {
 
 constexpr int kCalls = 4096;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const std::string kLut = std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut";
 
 std::vector<glm::dvec3> directions() {
@@ -54,7 +52,7 @@ void BM_sky_map_rebuild(benchmark::State& state) {
   double sun = 40.0;
   for (auto _ : state) {
     sun = sun > 80.0 ? 40.0 : sun + 0.01;
-    benchmark::DoNotOptimize(m.prepare({9000.0, sun * kDeg, 3.5}));
+    benchmark::DoNotOptimize(m.prepare({9000.0, sun * kDegToRad, 3.5}));
   }
 }
 BENCHMARK(BM_sky_map_rebuild)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
@@ -67,7 +65,7 @@ std::unique_ptr<AtmosphereModel> per_pixel_model(int which) {
 
 void BM_sky_radiance(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDeg, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
   const auto dirs = directions();
   for (auto _ : state)
     for (const glm::dvec3& d : dirs) benchmark::DoNotOptimize(m->sky_radiance(d));
@@ -77,7 +75,7 @@ BENCHMARK(BM_sky_radiance)->Arg(0)->Arg(1);
 
 void BM_segment(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDeg, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
   const auto dirs = directions();
   std::vector<double> len;
   for (int i = 0; i < kCalls; ++i) len.push_back(100.0 * std::pow(1000.0, (i % 64) / 63.0));
@@ -101,7 +99,7 @@ std::vector<ViewBatch> batches() {
 
 void BM_sky_radiance_batch(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDeg, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
   const auto views = batches();
   RgbBatch out;
   for (auto _ : state)
@@ -115,7 +113,7 @@ BENCHMARK(BM_sky_radiance_batch)->Arg(0)->Arg(1);
 
 void BM_segment_batch(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDeg, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
   const auto views = batches();
   RgbBatch t, l;
   for (auto _ : state)
@@ -133,17 +131,12 @@ void BM_bake_one_cell(benchmark::State& state) {
   if (state.range(0) == 0) {
     source = make_synthetic_sky_model(0.0);
   } else {
-#ifdef SKYRENDER_HAVE_REFERENCE_MODEL
     source = make_reference_sky_source(AtmosphereParameters{}, 3.0);  // tables: outside the timing
-#else
-    state.SkipWithError("no reference solver in this build");
-    return;
-#endif
   }
   double sun = 30.0;
   for (auto _ : state) {
     sun = sun > 80.0 ? 30.0 : sun + 1.0;
-    const SkyMap map = simulate_sky_map(*source, {6000.0, sun * kDeg, 3.0}, DirectionSet::kThesis271,
+    const SkyMap map = simulate_sky_map(*source, {6000.0, sun * kDegToRad, 3.0}, DirectionSet::kThesis271,
                                         HorizonMapping::kRemappedZenith);
     benchmark::DoNotOptimize(fit_sky_map(map, nullptr, "bench"));
   }

@@ -1,20 +1,17 @@
-# core/: everything that is not the command line or Embree. One static library per concept; the
-# order below is the order of dependency.
-add_subdirectory(common)       # geometry of the Earth, errors, atomic files           (sr_common)
-add_subdirectory(spectral)     # the 48-wavelength spectrum, CIE data, colour          (sr_spectral)
-add_subdirectory(atmosphere)   # the reference atmosphere: coefficients, optical depth (sr_atmosphere)
-add_subdirectory(radiative)    # the spectral multiple-scattering solver, `reference`  (sr_radiative)
-add_subdirectory(models)       # the analytic baselines and `none`                     (sr_models)
-add_subdirectory(thesis)       # Perez fits, the LUT, bake, the `thesis` model         (sr_thesis)
-add_subdirectory(registry)     # model names -> models                                 (sr_registry)
-add_subdirectory(config)       # scene YAML -> a validated Scene                       (sr_config)
-add_subdirectory(scene)        # camera and flight path                                (sr_scene)
-add_subdirectory(shade)        # the shared lighting of objects, the composite         (sr_shade)
-add_subdirectory(output)       # EXR / PNG (OCIO) writers, fps.csv, run.json           (sr_output)
-add_subdirectory(render)       # the frame loop: ray cast -> shade -> write            (sr_render)
-# Areas that may not be present in every checkout yet.
-foreach(_optional compare bench)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_optional}/CMakeLists.txt)
-    add_subdirectory(${_optional})
-  endif()
-endforeach()
+# core/: everything that is not the command line or Embree. One static library per concept, in
+# the order of the pipeline: scene -> frame plan -> ray cast -> lighting -> model -> writers
+# (docs/architecture.md). The order below is the order of dependency.
+add_subdirectory(common)       # Earth geometry, errors, atomic files, float lanes, hashes     (sr_common)
+add_subdirectory(spectral)     # the 48-wavelength spectrum, CIE data, colour, gamut           (sr_spectral)
+add_subdirectory(atmosphere)   # the reference atmosphere: coefficients, optical depth         (sr_atmosphere)
+add_subdirectory(radiative)    # the spectral multiple-scattering solver                       (sr_radiative)
+add_subdirectory(terrain)      # heightfields: fBm, heightmaps, sampling, normals              (sr_terrain)
+add_subdirectory(scene)        # the Scene value, camera and flight path                       (sr_scene)
+add_subdirectory(config)       # scene YAML -> a validated Scene                               (sr_config)
+add_subdirectory(sky)          # the model interface, the models, the one model registry      (sr_sky, ...)
+add_subdirectory(bake)         # the offline bake of the thesis LUT (Ceres Perez fits)         (sr_bake)
+add_subdirectory(shade)        # the shared lighting of objects                                (sr_shade)
+add_subdirectory(output)       # EXR / PNG (OCIO) writers, fps.csv, run.json                   (sr_output)
+add_subdirectory(render)       # frame plan, ray cast -> shade -> write, the sequence          (sr_render)
+add_subdirectory(compare)      # CIELAB, CIEDE2000, image diffs, false colour                  (sr_compare)
+add_subdirectory(bench_suite)  # `skyrender bench`: speed against error                        (sr_bench_suite)

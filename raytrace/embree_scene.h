@@ -14,7 +14,7 @@
 
 #include <embree3/rtcore.h>
 
-#include "raytrace/heightfield.h"
+#include "core/terrain/heightfield.h"
 #include "raytrace/terrain_tracer.h"
 
 namespace skyrender {

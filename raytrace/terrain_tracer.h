@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "raytrace/heightfield.h"
+#include "core/terrain/heightfield.h"
 
 namespace skyrender {
 

@@ -194,7 +194,7 @@ def scene_figure(bench_dir, scene, rows, truth, path, dpi):
     axes[0][0].set_ylabel("frame", fontsize=8)
     axes[1][0].set_ylabel("|ΔY|/Y", fontsize=8)
     axes[2][0].set_ylabel("ΔE2000", fontsize=8)
-    # The maps' scales (core/bench/bench_runner.h, core/compare/diff_image.h).
+    # The maps' scales (core/bench_suite/bench_runner.h, core/compare/de2000_image.h).
     ramp = LinearSegmentedColormap.from_list(
         "de2000", [(0.0, (0, 0, 0)), (0.05, (0.1, 0.2, 0.9)), (0.1, (0.1, 0.8, 0.2)), (0.25, (1.0, 0.9, 0.1)),
                    (0.5, (1.0, 0.1, 0.05)), (1.0, (1, 1, 1))])

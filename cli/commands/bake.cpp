@@ -8,17 +8,19 @@
 #include <filesystem>
 
 #include "core/common/atomic_file.h"
+#include "cli/run_command.h"
 #include "core/common/error.h"
-#include "core/thesis/bake.h"
-#include "core/thesis/bake_config.h"
-#include "core/thesis/lut_file.h"
+#include "core/bake/bake.h"
+#include "core/bake/bake_config.h"
+#include "core/common/stopwatch.h"
+#include "core/sky/perez_lut/lut_file.h"
 
 namespace skyrender {
 
 int run_bake(const BakeOptions& options) {
-  try {
-    if (options.out_file.empty()) throw InputError("bake: --out FILE.lut is required");
-    if (options.threads < 0) throw InputError("bake: --threads must be 0 (all cores) or more");
+  return run_command("bake", [&] {
+    if (options.out_file.empty()) throw InputError("--out FILE.lut is required");
+    if (options.threads < 0) throw InputError("--threads must be 0 (all cores) or more");
     const BakeConfig config = options.config_file.empty()
                                   ? parse_bake_config(std::string(default_bake_config_yaml()), kDefaultBakeConfigName)
                                   : load_bake_config(options.config_file);
@@ -35,9 +37,9 @@ int run_bake(const BakeOptions& options) {
         std::fprintf(stderr, "\rbake: %zu/%zu cells", done, total);
         if (done == total) std::fputc('\n', stderr);
       };
-    const auto t0 = std::chrono::steady_clock::now();
+    const Stopwatch t0;
     const ThesisLut lut = bake_lut(config, source, options.threads, progress);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds = t0.elapsed_s();
 
     write_lut(out, lut);
     if (!options.report_file.empty()) write_file_atomically(options.report_file, bake_report_csv(lut));
@@ -49,13 +51,7 @@ int run_bake(const BakeOptions& options) {
     std::printf("bake: wrote %s: %zu cells from %s in %.1f s; worst RMS rel. Y error %.3g, worst direction %.3g\n",
                 out.string().c_str(), lut.cells.size(), source.name.c_str(), seconds, worst_rms, worst_max);
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 3;
-  }
+  });
 }
 
 }  // namespace skyrender

@@ -8,14 +8,15 @@
 
 #include <tbb/global_control.h>
 
-#include "core/bench/bench_runner.h"
-#include "core/bench/bench_suite.h"
+#include "core/bench_suite/bench_runner.h"
+#include "core/bench_suite/bench_suite.h"
+#include "cli/run_command.h"
 #include "core/common/error.h"
 
 namespace skyrender {
 
 int run_bench(const BenchCommandOptions& o) {
-  try {
+  return run_command("bench", [&] {
     std::unique_ptr<tbb::global_control> threads;
     if (o.threads > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
     if (o.out_dir.empty()) throw InputError("--out: an output folder is required");
@@ -29,13 +30,7 @@ int run_bench(const BenchCommandOptions& o) {
       std::fprintf(stderr, "skyrender bench: the truth model '%s' rendered no scene: the error columns are empty\n", suite.truth.c_str());
     std::fprintf(stderr, "skyrender bench: %zu rows (%zu scenes) in %s/bench.csv\n", r.rows.size(), suite.scenes.size(), o.out_dir.c_str());
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "skyrender bench: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {  // RunError and anything unexpected while running
-    std::fprintf(stderr, "skyrender bench: %s\n", e.what());
-    return 3;
-  }
+  });
 }
 
 }  // namespace skyrender

@@ -4,8 +4,9 @@
 #include <exception>
 #include <string>
 
+#include "cli/run_command.h"
 #include "core/common/error.h"
-#include "core/compare/diff_image.h"
+#include "core/compare/de2000_image.h"
 #include "core/compare/image_diff.h"
 
 namespace skyrender {
@@ -38,7 +39,7 @@ std::string summary_line(const DiffCommandOptions& o, const ImageDiff& d, const 
 }  // namespace
 
 int run_diff(const DiffCommandOptions& o) {
-  try {
+  return run_command("diff", [&] {
     ImageDiffThresholds t;
     t.max_mean_de2000 = o.max_mean_de2000;
     t.max_abs = o.max_abs;
@@ -49,13 +50,7 @@ int run_diff(const DiffCommandOptions& o) {
     std::printf("%s\n", summary_line(o, d, failures).c_str());
     std::fflush(stdout);
     return failures.empty() ? 0 : 1;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "skyrender diff: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "skyrender diff: %s\n", e.what());
-    return 3;
-  }
+  });
 }
 
 }  // namespace skyrender

@@ -6,9 +6,10 @@
 #include <vector>
 
 #include "core/common/atomic_file.h"
+#include "cli/run_command.h"
 #include "core/common/error.h"
-#include "core/thesis/lut_file.h"
-#include "core/thesis/thesis_model.h"
+#include "core/sky/perez_lut/lut_file.h"
+#include "core/sky/perez_lut/thesis_model.h"
 
 namespace skyrender {
 namespace {
@@ -28,8 +29,8 @@ double percentile(std::vector<double> v, double p) {
 }  // namespace
 
 int run_info(const InfoOptions& options) {
-  try {
-    if (options.lut_file.empty()) throw InputError("info: a LUT file is required");
+  return run_command("info", [&] {
+    if (options.lut_file.empty()) throw InputError("a LUT file is required");
     const std::string bytes = read_file(options.lut_file);
     const ThesisLut lut = parse_lut(bytes, options.lut_file);
     std::printf("file             %s (%zu bytes)\n", options.lut_file.c_str(), bytes.size());
@@ -61,13 +62,7 @@ int run_info(const InfoOptions& options) {
     std::printf("fit max |dy|     median %.3g, max %.3g\n", percentile(dy, 0.5), percentile(dy, 1.0));
     std::printf("valid range      %s\n", thesis_valid_range(lut.grid, options.lut_file).c_str());
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 3;
-  }
+  });
 }
 
 }  // namespace skyrender

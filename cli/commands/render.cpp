@@ -9,6 +9,7 @@
 
 #include <tbb/global_control.h>
 
+#include "cli/run_command.h"
 #include "core/common/error.h"
 #include "core/config/scene_loader.h"
 #include "core/render/sequence.h"
@@ -39,7 +40,7 @@ bool parse_pair(const std::string& text, char sep, int& a, int& b) {
 }  // namespace
 
 int run_render(const RenderCommandOptions& o) {
-  try {
+  return run_command("render", [&] {
     SequenceOptions seq;
     seq.out_dir = o.out_dir;
     seq.model = o.model;
@@ -74,16 +75,7 @@ int run_render(const RenderCommandOptions& o) {
                  r.frames_skipped ? (", skipped " + std::to_string(r.frames_skipped) + " complete").c_str() : "",
                  (o.out_dir.empty() ? scene.output.dir : o.out_dir).c_str());
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "skyrender render: %s\n", e.what());
-    return 2;
-  } catch (const RunError& e) {
-    std::fprintf(stderr, "skyrender render: %s\n", e.what());
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "skyrender render: %s\n", e.what());
-    return 3;
-  }
+  });
 }
 
 }  // namespace skyrender

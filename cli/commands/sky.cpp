@@ -6,21 +6,19 @@
 #include <sstream>
 
 #include "core/common/atomic_file.h"
+#include "cli/run_command.h"
 #include "core/common/error.h"
-#include "core/registry/model_registry.h"
+#include "core/common/math_constants.h"
+#include "core/common/text.h"
+#include "core/sky/model_registry.h"
 #include "core/spectral/color.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
+std::string num(double v) { return format_number(v, 9); }
 
 }  // namespace
 
@@ -59,7 +57,7 @@ std::vector<ViewDirection> read_directions_csv(const std::string& file) {
 }
 
 int run_sky(const SkyCommandOptions& o) {
-  try {
+  return run_command("sky", [&] {
     if (!std::isfinite(o.altitude_m) || o.altitude_m < 0 || o.altitude_m > 60000)
       throw InputError("--altitude-m " + num(o.altitude_m) + ": expected 0..60000 (above the ground, below the top of the atmosphere)");
     if (!std::isfinite(o.sun_zenith_deg) || o.sun_zenith_deg < 0 || o.sun_zenith_deg > 180)
@@ -125,13 +123,7 @@ int run_sky(const SkyCommandOptions& o) {
     }
     write_file_atomically(o.out_file, out);
     return 0;
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "skyrender sky: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "skyrender sky: %s\n", e.what());
-    return 3;
-  }
+  });
 }
 
 }  // namespace skyrender

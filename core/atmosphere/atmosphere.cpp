@@ -8,6 +8,7 @@
 
 #include "core/common/earth.h"
 #include "core/common/error.h"
+#include "core/common/text.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
@@ -16,7 +17,7 @@ namespace {
 constexpr double kDobsonUnit_per_m2 = 2.687e20;  // molecules m^-2 in one Dobson unit
 
 // Size of the table of columns to the top (Bruneton 2017's 256 x 64 doubled in mu: the error of
-// transmittance_to_top() it gives is measured in tests/radiative/atmosphere_test.cpp).
+// transmittance_to_top() it gives is measured in tests/atmosphere/atmosphere_test.cpp).
 constexpr int kColumnTableMu = 512, kColumnTableR = 128;
 
 // 8-point Gauss-Legendre nodes and weights on [-1, 1].
@@ -29,21 +30,15 @@ void check(bool ok, const std::string& what) {
   if (!ok) throw InputError("atmosphere parameters: " + what);
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 Atmosphere::Atmosphere(const AtmosphereParameters& parameters)
     : p_(parameters), molecular_(parameters.molecular_profile, parameters.rayleigh_scale_height_m) {
-  check(p_.ground_radius_m > 0.0, "ground_radius_m must be > 0 (got " + num(p_.ground_radius_m) + ")");
-  check(p_.top_radius_m > p_.ground_radius_m, "top_radius_m must exceed ground_radius_m (got " + num(p_.top_radius_m) + ")");
+  check(p_.ground_radius_m > 0.0, "ground_radius_m must be > 0 (got " + format_number(p_.ground_radius_m) + ")");
+  check(p_.top_radius_m > p_.ground_radius_m, "top_radius_m must exceed ground_radius_m (got " + format_number(p_.top_radius_m) + ")");
   check(p_.rayleigh_beta_1um_per_m >= 0.0, "rayleigh_beta_1um_per_m must be >= 0");
   check(p_.rayleigh_scale_height_m > 0.0, "rayleigh_scale_height_m must be > 0");
-  check(p_.turbidity >= 1.0, "turbidity must be >= 1 (got " + num(p_.turbidity) + ")");
+  check(p_.turbidity >= 1.0, "turbidity must be >= 1 (got " + format_number(p_.turbidity) + ")");
   check(p_.aerosol_scale_height_m > 0.0, "aerosol_scale_height_m must be > 0");
   check(p_.aerosol_single_scattering_albedo >= 0.0 && p_.aerosol_single_scattering_albedo <= 1.0,
         "aerosol_single_scattering_albedo must be in [0, 1]");
@@ -81,7 +76,7 @@ void Atmosphere::set_aerosols() {
 }
 
 Atmosphere Atmosphere::with_turbidity(double turbidity) const {
-  check(turbidity >= 1.0, "turbidity must be >= 1 (got " + num(turbidity) + ")");
+  check(turbidity >= 1.0, "turbidity must be >= 1 (got " + format_number(turbidity) + ")");
   Atmosphere a = *this;
   a.p_.turbidity = turbidity;
   a.set_aerosols();
@@ -94,11 +89,11 @@ Spectrum Atmosphere::extinction(double z_m) const {
   return rayleigh_scattering(z_m) + aerosol_extinction(z_m) + ozone_absorption(z_m);
 }
 
-double Atmosphere::rayleigh_phase(double cos_theta) { return 3.0 / (16.0 * earth::kPi) * (1.0 + cos_theta * cos_theta); }
+double Atmosphere::rayleigh_phase(double cos_theta) { return 3.0 / (16.0 * kPi) * (1.0 + cos_theta * cos_theta); }
 
 double Atmosphere::aerosol_phase(double cos_theta) const {
   const double g = p_.aerosol_g, g2 = g * g;
-  const double k = 3.0 / (8.0 * earth::kPi) * (1.0 - g2) / (2.0 + g2);
+  const double k = 3.0 / (8.0 * kPi) * (1.0 - g2) / (2.0 + g2);
   return k * (1.0 + cos_theta * cos_theta) / std::pow(1.0 + g2 - 2.0 * g * cos_theta, 1.5);
 }
 

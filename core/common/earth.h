@@ -10,11 +10,12 @@
 #include <glm/vec3.hpp>
 #include <glm/geometric.hpp>
 
+#include "core/common/math_constants.h"
+
 namespace skyrender::earth {
 
 inline constexpr double kGroundRadius_m = 6360e3;
 inline constexpr double kTopRadius_m = 6420e3;  // top of the reference atmosphere (60 km)
-inline constexpr double kPi = 3.14159265358979323846;
 
 inline glm::dvec3 centre() { return {0.0, 0.0, -kGroundRadius_m}; }
 
@@ -63,7 +64,7 @@ namespace skyrender::earth {
 //   p = C + (R_g + h) normalize(x, y, R_g); the z component written as
 //   (R_g + h) R_g / L - R_g = (h R_g - R_g (x^2 + y^2) / (L + R_g)) / L,  L = |(x, y, R_g)|,
 // which avoids subtracting two numbers of 6.4e6 m (the terrain's vertices and the camera use this
-// one function: raytrace/heightfield.cpp).
+// one function: core/terrain/heightfield.cpp).
 inline glm::dvec3 map_to_world(double x_m, double y_m, double h_m) {
   const double R = kGroundRadius_m;
   const double rho2 = x_m * x_m + y_m * y_m;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/common/float_lanes.h"
+#include "core/common/math_constants.h"
 
 namespace skyrender {
 
@@ -17,7 +18,7 @@ inline double fast_acos(double x) {
            a * (0.0889789874 +
                 a * (-0.0501743046 + a * (0.0308918810 + a * (-0.0170881256 + a * (0.0066700901 + a * -0.0012624911))))));
   const double r = std::sqrt(1.0 - a) * p;
-  return x < 0.0 ? 3.14159265358979323846 - r : r;
+  return x < 0.0 ? kPi - r : r;
 }
 
 // |atan2(y, x)| in [0, pi]; 0 for (0, 0).
@@ -28,7 +29,7 @@ inline double fast_abs_atan2(double y, double x) {
   const double r = lo / hi, r2 = r * r;
   double t = r * (0.99997726 + r2 * (-0.33262347 + r2 * (0.19354346 + r2 * (-0.11643287 + r2 * (0.05265332 + r2 * -0.01172120)))));
   if (ay > ax) t = 1.57079632679489661923 - t;
-  if (x < 0.0) t = 3.14159265358979323846 - t;
+  if (x < 0.0) t = kPi - t;
   return t;
 }
 

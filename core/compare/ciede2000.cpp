@@ -1,4 +1,5 @@
 #include "core/compare/ciede2000.h"
+#include "core/common/math_constants.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -10,7 +11,6 @@
 namespace skyrender {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kPow25_7 = 6103515625.0;  // 25^7
 

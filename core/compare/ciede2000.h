@@ -2,7 +2,7 @@
 // CIEDE2000 colour difference (CIE 142-2001), with kL = kC = kH = 1, as written out in
 // G. Sharma, W. Wu, E. N. Dalal, "The CIEDE2000 color-difference formula: implementation notes,
 // supplementary test data, and mathematical observations", Color Res. Appl. 30(1), 2005 — whose
-// 34 test pairs are the unit test (tests/pipeline/ciede2000_test.cpp).
+// 34 test pairs are the unit test (tests/compare/ciede2000_test.cpp).
 #include <cstddef>
 #include <vector>
 

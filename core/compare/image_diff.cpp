@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
-#include "core/config/scene.h"
+#include "core/scene/scene.h"
 #include "core/output/display_encoder.h"
 #include "core/output/frame_image.h"
 

@@ -7,6 +7,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/config/yaml_reader.h"
+#include "core/sky/model_registry.h"
 
 namespace skyrender {
 namespace {
@@ -168,14 +169,25 @@ void read_terrain(YamlMap m, TerrainSettings& t, const std::string& base_dir) {
 }
 
 void read_model(YamlMap m, ModelSettings& s, const std::string& base_dir) {
-  s.name = m.choice("name", s.name, {"reference", "thesis", "hoffman-preetham", "nielsen", "preetham", "none"});
+  // The name is checked against the one registry here, with the key's line, before anything
+  // is built.
+  if (m.has("name")) {
+    const YAML::Node n = m.node("name");
+    s.name = m.string("name", s.name);
+    try {
+      find_model(s.name);
+    } catch (const InputError& e) {
+      m.fail_at(n, "name", e.what());
+    }
+  }
   {
     YamlMap l = m.map("lut");
     s.lut.file = resolve(base_dir, l.string("file", s.lut.file));
     s.lut.bake_if_missing = l.boolean("bake_if_missing", s.lut.bake_if_missing);
     l.finish();
   }
-  s.interpolation = m.choice("interpolation", s.interpolation, {"log-luminance", "lagrange"});
+  const std::string interpolation = m.choice("interpolation", std::string(to_string(s.interpolation)), {"log-luminance", "lagrange"});
+  s.interpolation = interpolation == "lagrange" ? AltitudeInterpolation::kLagrange : AltitudeInterpolation::kLogLuminance;
   s.scattering_orders = m.integer("scattering_orders", s.scattering_orders, 0, 50);
   m.finish();
 }
@@ -192,14 +204,6 @@ void read_colour(YamlMap m, ColourSettings& c, const std::string& base_dir) {
 
 }  // namespace
 
-int Scene::frame_count() const {
-  const double t0 = flight.keyframes.front().time_s;
-  const double t1 = flight.keyframes.back().time_s;
-  // A tiny tolerance so that a duration that is a whole number of frames includes its last frame.
-  return static_cast<int>(std::floor((t1 - t0) * flight.fps + 1e-9)) + 1;
-}
-
-double Scene::frame_time_s(int frame) const { return flight.keyframes.front().time_s + frame / flight.fps; }
 
 namespace {
 Scene read_scene(const YAML::Node& root, const std::string& file);

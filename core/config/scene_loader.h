@@ -5,7 +5,7 @@
 // every key with its default.
 #include <string>
 
-#include "core/config/scene.h"
+#include "core/scene/scene.h"
 
 namespace skyrender {
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/text.h"
 
 namespace skyrender {
 namespace {
@@ -18,25 +19,6 @@ std::string describe(const YAML::Node& n) {
     case YAML::NodeType::Scalar: return "'" + n.Scalar() + "'";
     default: return "an undefined value";
   }
-}
-
-std::string format_number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-// Levenshtein distance, for "did you mean".
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<std::size_t> prev(b.size() + 1), cur(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) prev[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    cur[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j)
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
-    std::swap(prev, cur);
-  }
-  return prev[b.size()];
 }
 
 }  // namespace
@@ -66,16 +48,6 @@ YAML::Node load_one_document(const std::string& yaml_text, const std::string& fi
     if (!marker && !line.empty() && line[0] != '#') content = true;
   }
   return root;
-}
-
-std::string nearest_key(const std::string& key, const std::vector<std::string>& known) {
-  std::string best;
-  std::size_t best_d = std::max<std::size_t>(3, key.size() / 2) + 1;
-  for (const auto& k : known) {
-    const std::size_t d = edit_distance(key, k);
-    if (d < best_d) best_d = d, best = k;
-  }
-  return best;
 }
 
 double yaml_number(const YAML::Node& n, const std::string& file, const std::string& key_path, double min, double max) {
@@ -164,7 +136,7 @@ std::string YamlMap::choice(const std::string& key, const std::string& fallback,
   if (std::find(allowed.begin(), allowed.end(), v) != allowed.end()) return v;
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  const std::string near = nearest_key(v, allowed);
+  const std::string near = nearest_name(v, allowed);
   fail_at(node_[key], key, "expected one of " + list + ", found '" + v + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
 }
 
@@ -174,7 +146,7 @@ void YamlMap::finish() const {
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string k = it->first.Scalar();
     if (consumed_.count(k)) continue;
-    const std::string near = nearest_key(k, known);
+    const std::string near = nearest_name(k, known);
     std::string known_list;
     for (const auto& c : known) known_list += (known_list.empty() ? "" : ", ") + c;
     yaml_fail(file_, it->first.Mark(), key_path(k),

@@ -49,6 +49,5 @@ YAML::Node load_one_document(const std::string& yaml_text, const std::string& fi
 [[noreturn]] void yaml_fail(const std::string& file, const YAML::Mark& mark, const std::string& key_path,
                             const std::string& what);
 double yaml_number(const YAML::Node& n, const std::string& file, const std::string& key_path, double min, double max);
-std::string nearest_key(const std::string& key, const std::vector<std::string>& known);
 
 }  // namespace skyrender

@@ -13,13 +13,13 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include "core/common/math_constants.h"
 #include "core/radiative/ray_integrator.h"
 #include "core/radiative/spectral_clones.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxOrders = 40;
 constexpr double kTailTolerance = 0.01;
 

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/common/math_constants.h"
 #include "core/radiative/spectral_clones.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kInvisible = 1e-6;  // transmittance below which the rest of the ray is dropped
 
 // 2-point Gauss-Legendre on [-1, 1]: +-1/sqrt(3), weights 1.

@@ -15,7 +15,7 @@
 #include <string>
 
 #include "core/atmosphere/atmosphere.h"
-#include "core/models/atmosphere_model.h"
+#include "core/sky/atmosphere_model.h"
 #include "core/radiative/ray_integrator.h"
 #include "core/radiative/scattering_tables.h"
 

@@ -5,11 +5,11 @@
 #include <cstring>
 
 #include "core/common/error.h"
+#include "core/common/math_constants.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr char kMagic[8] = {'S', 'R', 'S', 'C', 'A', 'T', '0', '1'};
 
 double clamp_index(double u, int n) { return std::clamp(u, 0.0, static_cast<double>(n - 1)); }

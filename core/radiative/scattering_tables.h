@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/math_constants.h"
 #include "core/radiative/float_spectrum.h"
 
 namespace skyrender {
@@ -39,7 +40,7 @@ struct TableSizes {
   bool operator==(const TableSizes&) const = default;
 };
 
-inline constexpr double kMaxSunZenith_rad = 120.0 * 3.14159265358979323846 / 180.0;
+inline constexpr double kMaxSunZenith_rad = 120.0 * kPi / 180.0;
 
 // The shape that A_M inherits from the forward peak, as a function of nu = cos(angle to the sun):
 //   S(nu) = Cornette-Shanks(nu) with asymmetry g^2 (sr^-1, > 0 everywhere),

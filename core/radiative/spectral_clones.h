@@ -6,7 +6,7 @@
 // 14.2-14.4 s, build/bench/bake_phases 10, back to back at load average 3-4.7). The same bits: AVX2 without
 // FMA ("avx2" does not enable it) does each lane's multiplications and additions exactly as SSE2
 // does, in the same order (no fused multiply-add, no reassociation: the build has no -ffast-math),
-// which the bake's byte-identical LUT checks (tests/thesis/reference_comparison_test.cpp).
+// which the bake's byte-identical LUT checks (tests/sky/perez_lut/reference_comparison_test.cpp).
 // What such a function calls is compiled for its target only when inlined into it (lambdas, the
 // march template): mark the hot ones SKYRENDER_ALWAYS_INLINE.
 // Not under AddressSanitizer (scripts/test-sanitize.sh): not tried there (an ifunc resolver runs

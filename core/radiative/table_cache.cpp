@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/text.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
@@ -20,12 +21,6 @@ std::uint64_t fnv1a64(const std::string& s) {
   return h;
 }
 
-std::string g17(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string spectrum_digest(const Spectrum& s) {
   std::string bytes(reinterpret_cast<const char*>(s.v.data()), sizeof(double) * kSpectrumSamples);
   char buf[20];
@@ -37,12 +32,12 @@ std::string spectrum_digest(const Spectrum& s) {
 
 std::string scattering_cache_key(const AtmosphereParameters& p, const TableSizes& n, int orders) {
   std::string k = "skyrender-scattering v" + std::to_string(kScatteringSolverVersion);
-  k += " Rg=" + g17(p.ground_radius_m) + " Rt=" + g17(p.top_radius_m);
-  k += " betaR=" + g17(p.rayleigh_beta_1um_per_m) + " HR=" + g17(p.rayleigh_scale_height_m);
+  k += " Rg=" + format_number(p.ground_radius_m, 17) + " Rt=" + format_number(p.top_radius_m, 17);
+  k += " betaR=" + format_number(p.rayleigh_beta_1um_per_m, 17) + " HR=" + format_number(p.rayleigh_scale_height_m, 17);
   k += " profile=" + std::to_string(static_cast<int>(p.molecular_profile));
-  k += " T=" + g17(p.turbidity) + " alpha=" + g17(p.angstrom_alpha) + " Ha=" + g17(p.aerosol_scale_height_m);
-  k += " ssa=" + g17(p.aerosol_single_scattering_albedo) + " g=" + g17(p.aerosol_g);
-  k += " O3=" + g17(p.ozone_column_du) + " albedo=" + g17(p.ground_albedo);
+  k += " T=" + format_number(p.turbidity, 17) + " alpha=" + format_number(p.angstrom_alpha, 17) + " Ha=" + format_number(p.aerosol_scale_height_m, 17);
+  k += " ssa=" + format_number(p.aerosol_single_scattering_albedo, 17) + " g=" + format_number(p.aerosol_g, 17);
+  k += " O3=" + format_number(p.ozone_column_du, 17) + " albedo=" + format_number(p.ground_albedo, 17);
   k += " sizes=" + std::to_string(n.r) + "," + std::to_string(n.mu_s) + "," + std::to_string(n.mu) + "," +
        std::to_string(n.phi) + "," + std::to_string(n.quad_up) + "," + std::to_string(n.quad_limb) + "," +
        std::to_string(n.quad_down) + "," + std::to_string(n.quad_phi);

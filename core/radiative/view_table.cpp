@@ -5,12 +5,12 @@
 
 #include <tbb/parallel_for.h>
 
+#include "core/common/math_constants.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kHorizonOffset = 1e-7;  // nodes at the horizon sit this far (in mu) on their side
 
 // Position in [0, 1] of a block's nodes: x + 0.6 x (1 - x) in reverse, i.e. a spacing 4 times finer

@@ -14,7 +14,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/common/rgb.h"
-#include "core/models/atmosphere_model.h"
+#include "core/sky/atmosphere_model.h"
 #include "core/radiative/reference_solver.h"
 
 namespace skyrender {

@@ -1,6 +1,7 @@
 // FrameRenderer's first pass, the ray cast (frame_renderer.h): primary rays in coherent 4x4
 // packets, the ground sphere, occlusion rays. Kept apart from the shading pass so that each can be
 // read (and optimised) on its own; both fill or read the same per-pixel buffers.
+#include "core/common/stopwatch.h"
 #include "core/render/frame_renderer.h"
 
 #include <tbb/blocked_range2d.h>
@@ -42,10 +43,6 @@ inline void prefetch(const void* p) {
 #else
   __builtin_prefetch(p, 1);
 #endif
-}
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 }  // namespace
@@ -264,7 +261,7 @@ FrameTimes FrameRenderer::cast(const FrameSetup& setup) {
   FrameTimes times;
   const PixelDirections directions(PinholeCamera(setup.pose, setup.vertical_fov_deg, width_, height_));
   const int tiles_x = (width_ + kTileWidth - 1) / kTileWidth, tiles_y = (height_ + kTileHeight - 1) / kTileHeight;
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch t0;
   std::atomic<std::uint64_t> shadow_rays{0};
   tbb::parallel_for(tbb::blocked_range2d<int>(0, tiles_y, 1, 0, tiles_x, 1), [&](const tbb::blocked_range2d<int>& r) {
     std::uint64_t local = 0;
@@ -274,7 +271,7 @@ FrameTimes FrameRenderer::cast(const FrameSetup& setup) {
                   std::min((ty + 1) * kTileHeight, height_), setup.sun_world, local);
     shadow_rays += local;
   });
-  times.raycast_ms = ms_since(t0);
+  times.raycast_ms = t0.elapsed_ms();
   times.primary_rays = static_cast<std::uint64_t>(width_) * height_;
   times.shadow_rays = shadow_rays.load();
   return times;

@@ -11,15 +11,12 @@
 #include <glm/geometric.hpp>
 
 #include "core/common/earth.h"
+#include "core/common/stopwatch.h"
 
 namespace skyrender {
 namespace {
 
 constexpr int kTile = 16;
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 }  // namespace
 
@@ -104,7 +101,7 @@ FrameTimes FrameRenderer::render(const FrameSetup& setup, AtmosphereModel& model
   if (image.width != width_ || image.height != height_) image = FrameImage(width_, height_);
   FrameTimes times = cast(setup);
 
-  const auto t0 = std::chrono::steady_clock::now();
+  const Stopwatch t0;
   const PixelDirections directions(PinholeCamera(setup.pose, setup.vertical_fov_deg, width_, height_));
   const int tiles_x = (width_ + kTile - 1) / kTile, tiles_y = (height_ + kTile - 1) / kTile;
   const SunFrame frame = make_sun_frame(setup.pose.position_world, setup.sun_world);
@@ -119,7 +116,7 @@ FrameTimes FrameRenderer::render(const FrameSetup& setup, AtmosphereModel& model
     nonfinite += local;
   });
   times.nonfinite_pixels = nonfinite.load();
-  times.shade_ms = ms_since(t0);
+  times.shade_ms = t0.elapsed_ms();
   return times;
 }
 

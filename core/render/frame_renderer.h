@@ -12,11 +12,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/models/atmosphere_model.h"
+#include "core/sky/atmosphere_model.h"
 #include "core/output/frame_image.h"
 #include "core/scene/camera.h"
 #include "core/shade/lighting.h"
-#include "raytrace/heightfield.h"
+#include "core/terrain/heightfield.h"
 #include "raytrace/terrain_tracer.h"
 
 namespace skyrender {

@@ -3,6 +3,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/stopwatch.h"
 #include "core/output/image_writers.h"
 
 namespace skyrender {
@@ -17,7 +18,7 @@ FrameWriter::~FrameWriter() {
 }
 
 WriteDone FrameWriter::write(const FrameFiles& files, const Metadata& metadata) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Stopwatch::Clock::now();
   if (!files.exr.empty()) write_exr(files.exr.string(), buffer_, metadata, output_.exr_compression);
   if (!files.png.empty() && encoder_) {
     std::vector<std::uint8_t> rgb8;
@@ -26,8 +27,8 @@ WriteDone FrameWriter::write(const FrameFiles& files, const Metadata& metadata) 
     png_meta.push_back({"skyrender:display_view", display_view_});
     write_png(files.png.string(), buffer_.width, buffer_.height, rgb8, png_meta, output_.png_compression_level);
   }
-  const auto t1 = std::chrono::steady_clock::now();
-  return {files.frame, std::chrono::duration<double, std::milli>(t1 - t0).count(), t1};
+  const auto t1 = Stopwatch::Clock::now();
+  return {files.frame, Stopwatch::ms_between(t0, t1), t1};
 }
 
 std::optional<WriteDone> FrameWriter::wait() {

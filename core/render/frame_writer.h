@@ -9,7 +9,7 @@
 #include <optional>
 #include <string>
 
-#include "core/config/scene.h"
+#include "core/scene/scene.h"
 #include "core/output/display_encoder.h"
 #include "core/output/frame_image.h"
 

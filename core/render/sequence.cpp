@@ -16,10 +16,11 @@
 #include "core/common/atomic_file.h"
 #include "core/common/earth.h"
 #include "core/common/error.h"
+#include "core/common/math_constants.h"
 #include "core/output/display_encoder.h"
 #include "core/output/image_writers.h"
 #include "core/output/run_log.h"
-#include "core/registry/model_registry.h"
+#include "core/sky/model_registry.h"
 #include "core/render/frame_renderer.h"
 #include "core/render/frame_writer.h"
 #include "core/scene/flight_path.h"
@@ -34,7 +35,6 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
 // A frame's file is complete when it exists, has the expected size and all its pixels decode.
 // skyrender renames files into place only when complete, but a copy, a full disk or another tool

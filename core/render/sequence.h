@@ -8,7 +8,7 @@
 #include <string>
 #include <utility>
 
-#include "core/config/scene.h"
+#include "core/scene/scene.h"
 
 namespace skyrender {
 

@@ -7,11 +7,11 @@
 #include <glm/gtc/matrix_access.hpp>
 
 #include "core/common/earth.h"
+#include "core/common/math_constants.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 // Basis as a rotation: columns (right, up, -forward), a proper rotation for a right-handed basis.
 glm::dquat to_quat(const CameraPose& p) { return glm::normalize(glm::quat_cast(glm::dmat3(p.right, p.up, -p.forward))); }

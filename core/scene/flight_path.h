@@ -12,7 +12,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
-#include "core/config/scene.h"
+#include "core/scene/scene.h"
 #include "core/scene/camera.h"
 
 namespace skyrender {

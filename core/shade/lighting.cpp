@@ -6,11 +6,12 @@
 #include <glm/geometric.hpp>
 
 #include "core/common/earth.h"
+#include "core/common/math_constants.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
-constexpr double kInvPi = 1.0 / 3.14159265358979323846;
+constexpr double kInvPi = 1.0 / kPi;
 
 // The mu_s axis of the table (see the header): t = sign(mu) sqrt(|mu|), uniform in t.
 double mu_to_t(double mu) { return mu >= 0.0 ? std::sqrt(mu) : -std::sqrt(-mu); }

@@ -16,10 +16,10 @@
 #include "core/common/fast_exp.h"
 #include "core/common/float4.h"
 #include "core/common/float_lanes.h"
-#include "core/models/beer_lambert.h"
-#include "core/models/exponential_optical_depth.h"
-#include "core/models/phase_functions.h"
-#include "core/thesis/musgrave_transparency.h"
+#include "core/sky/analytic/beer_lambert.h"
+#include "core/sky/analytic/exponential_optical_depth.h"
+#include "core/sky/analytic/phase_functions.h"
+#include "core/sky/perez_lut/musgrave_transparency.h"
 
 namespace skyrender {
 namespace {

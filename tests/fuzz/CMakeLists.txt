@@ -7,7 +7,7 @@ option(SKYRENDER_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 set(_fuzz_targets scene_loader lut_file)
 set(_fuzz_libs_scene_loader sr_config)
-set(_fuzz_libs_lut_file sr_thesis)
+set(_fuzz_libs_lut_file sr_perez_lut)
 
 foreach(_t ${_fuzz_targets})
   add_executable(${_t}_replay replay_main.cpp ${_t}_fuzzer.cpp)

@@ -1,4 +1,4 @@
-// libFuzzer target: the thesis LUT parser (core/thesis/lut_file.h) on arbitrary bytes. The first
+// libFuzzer target: the thesis LUT parser (core/sky/perez_lut/lut_file.h) on arbitrary bytes. The first
 // byte chooses the mode: odd, the bytes as they are (the checksum rejects nearly every mutation);
 // even, the rest with its last 8 bytes replaced by the right checksum, so that mutations reach the
 // header, axis and cell validation behind it. Only InputError is an acceptable failure.
@@ -7,8 +7,8 @@
 #include <string>
 
 #include "core/common/error.h"
-#include "core/thesis/fnv1a.h"
-#include "core/thesis/lut_file.h"
+#include "core/common/fnv1a.h"
+#include "core/sky/perez_lut/lut_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

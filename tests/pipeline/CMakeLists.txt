@@ -1,10 +1,5 @@
-# Pipeline trust (issue 5): image comparison, golden frames, shards and resume, bad input, hard
-# cases. The tests that run the executable find it through SKYRENDER_BINARY.
-if(NOT TARGET sr_compare)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/core/compare ${CMAKE_BINARY_DIR}/core/compare)
-endif()
-
-skyrender_add_gtest(compare_tests SOURCES ciede2000_test.cpp LIBS sr_compare)
+# The pipeline end to end: golden frames, diffs, shards and resume, bad input, hard cases. The
+# tests that run the executable find it through SKYRENDER_BINARY.
 
 # Shared by the tests of one build: the reference model's tables, computed once.
 set(_pipeline_cache ${CMAKE_CURRENT_BINARY_DIR}/model-cache)
@@ -13,7 +8,7 @@ target_compile_definitions(sr_pipeline_test_support PRIVATE SKYRENDER_SOURCE_DIR
                            SKYRENDER_BINARY="$<TARGET_FILE:skyrender>" SKYRENDER_PIPELINE_CACHE_DIR="${_pipeline_cache}")
 target_link_libraries(sr_pipeline_test_support PRIVATE skyrender_warnings)
 
-skyrender_add_gtest(golden_tests SOURCES golden_test.cpp LIBS sr_pipeline_test_support sr_registry)
+skyrender_add_gtest(golden_tests SOURCES golden_test.cpp LIBS sr_pipeline_test_support sr_sky)
 add_dependencies(golden_tests skyrender)
 
 skyrender_add_gtest(diff_command_tests SOURCES diff_command_test.cpp LIBS sr_pipeline_test_support OpenImageIO::OpenImageIO)
@@ -25,7 +20,7 @@ add_dependencies(sequence_tests skyrender)
 skyrender_add_gtest(bad_input_tests SOURCES bad_input_test.cpp LIBS sr_pipeline_test_support)
 add_dependencies(bad_input_tests skyrender)
 
-skyrender_add_gtest(hard_cases_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_registry)
+skyrender_add_gtest(hard_cases_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky)
 target_compile_definitions(hard_cases_tests PRIVATE SKYRENDER_HARD_CASES_SLOW=0)
-skyrender_add_gtest(hard_cases_slow_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_registry LABELS slow)
+skyrender_add_gtest(hard_cases_slow_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky LABELS slow)
 target_compile_definitions(hard_cases_slow_tests PRIVATE SKYRENDER_HARD_CASES_SLOW=1)

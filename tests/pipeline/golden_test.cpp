@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <ostream>
 
-#include "core/registry/model_registry.h"
+#include "core/sky/model_registry.h"
 #include "tests/pipeline/pipeline_test_support.h"
 
 namespace skyrender {
@@ -89,8 +89,7 @@ TEST(GoldenFrames, NoGoldenWithoutAScene) {
     EXPECT_TRUE(fs::exists(source_tests_dir("golden") / "scenes" / (scene_dir.path().filename().string() + ".yaml"))) << scene_dir.path();
     for (const auto& f : fs::directory_iterator(scene_dir)) {
       const std::string model = f.path().stem().string();
-      const auto& names = contract_model_names();
-      EXPECT_NE(std::find(names.begin(), names.end(), model), names.end()) << f.path();
+      EXPECT_NO_THROW(find_model(model)) << f.path();
     }
   }
 }

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "core/common/earth.h"
-#include "core/registry/model_registry.h"
+#include "core/sky/model_registry.h"
 #include "tests/pipeline/pipeline_test_support.h"
 
 namespace skyrender {
@@ -21,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using pipeline_test::shared_cache_dir;
 
-constexpr double kDeg = earth::kPi / 180.0;
+constexpr double kDeg = kPi / 180.0;
 const double kSunZenithsDeg[] = {0, 45, 89, 90, 91, 96};
 const double kAltitudesM[] = {0, 1e-3, 5999.9, 6000, 29999, 30000};
 const double kTurbidities[] = {1, 1.5, 10};

@@ -1,7 +1,5 @@
-# Tests of the reference atmosphere (sr_atmosphere) and of the spectral solver (sr_radiative).
-skyrender_add_gtest(atmosphere_test SOURCES atmosphere_test.cpp LIBS sr_atmosphere)
+# Tests of the spectral solver (sr_radiative).
 skyrender_add_gtest(radiative_solver_test SOURCES solver_test.cpp LIBS sr_radiative)
-skyrender_add_gtest(reference_model_test SOURCES reference_model_test.cpp LIBS sr_radiative)
 # The refined-tables test precomputes ~9 times the default tables (~150 s of CPU): 600 s leaves room
 # for a loaded 2-core machine.
 skyrender_add_gtest(radiative_convergence_test SOURCES convergence_test.cpp LIBS sr_radiative LABELS slow TIMEOUT 600)

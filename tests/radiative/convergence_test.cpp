@@ -7,13 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct View {
   double z_m, theta_s_deg, theta_deg, phi_deg;
@@ -22,8 +22,8 @@ constexpr View kViews[] = {{0, 30, 0, 0},    {0, 30, 60, 180}, {0, 30, 85, 90}, 
                            {0, 70, 100, 0},  {6000, 50, 30, 90}, {6000, 50, 80, 0}, {6000, 50, 120, 180}};
 
 double luminance_of(const ReferenceSolver& s, const View& v) {
-  const double r = s.atmosphere().ground_radius_m() + v.z_m, th = v.theta_deg * kDeg, ts = v.theta_s_deg * kDeg;
-  const double nu = std::cos(th) * std::cos(ts) + std::sin(th) * std::sin(ts) * std::cos(v.phi_deg * kDeg);
+  const double r = s.atmosphere().ground_radius_m() + v.z_m, th = v.theta_deg * kDegToRad, ts = v.theta_s_deg * kDegToRad;
+  const double nu = std::cos(th) * std::cos(ts) + std::sin(th) * std::sin(ts) * std::cos(v.phi_deg * kDegToRad);
   return spectrum_to_xyz(s.sky_radiance(r, std::cos(th), std::cos(ts), nu)).Y;
 }
 

@@ -8,12 +8,12 @@
 #include <glm/vec3.hpp>
 #include <tbb/parallel_for.h>
 
+#include "core/common/math_constants.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender::testing {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // splitmix64: a small, well-mixed generator; one stream per path.
 struct Rng {

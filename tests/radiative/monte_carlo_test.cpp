@@ -19,12 +19,12 @@
 
 #include <gtest/gtest.h>
 
+#include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
 
 namespace skyrender {
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Case {
   double turbidity, z_m, theta_s_deg, theta_deg, phi_deg;
@@ -48,9 +48,9 @@ const ReferenceSolver& solver(double T, int orders) {
 void compare(const Case& c, int orders, std::uint64_t paths, double model_tolerance = 0.0) {
   const ReferenceSolver& s = solver(c.turbidity, orders);
   const Atmosphere& a = s.atmosphere();
-  const double r = a.ground_radius_m() + c.z_m, th = c.theta_deg * kDeg, ts = c.theta_s_deg * kDeg;
+  const double r = a.ground_radius_m() + c.z_m, th = c.theta_deg * kDegToRad, ts = c.theta_s_deg * kDegToRad;
   const double mu = std::cos(th), mu_s = std::cos(ts);
-  const double nu = mu * mu_s + std::sin(th) * std::sin(ts) * std::cos(c.phi_deg * kDeg);
+  const double nu = mu * mu_s + std::sin(th) * std::sin(ts) * std::cos(c.phi_deg * kDegToRad);
   const Spectrum L = s.sky_radiance(r, mu, mu_s, nu);
   for (std::size_t band : {4u, 19u, 34u}) {  // 400, 550, 700 nm
     const testing::MonteCarloEstimate e =
@@ -79,7 +79,7 @@ TEST(MonteCarlo, CornetteShanksSamplerFollowsThePhaseFunction) {
   auto expected = [&](double c0, double c1) {
     double e = 0.0;
     for (int k = 0; k < 2000; ++k) e += a.aerosol_phase(c0 + (c1 - c0) * (k + 0.5) / 2000) * (c1 - c0) / 2000;
-    return 2.0 * 3.14159265358979323846 * e * static_cast<double>(kSamples);
+    return 2.0 * kPi * e * static_cast<double>(kSamples);
   };
   auto count = [&](double c0, double c1) {
     return static_cast<double>(std::count_if(c.begin(), c.end(), [&](double v) { return v > c0 && v <= c1; }));
@@ -93,7 +93,7 @@ TEST(MonteCarlo, CornetteShanksSamplerFollowsThePhaseFunction) {
   }
   EXPECT_LT(chi2, 148.2);
   for (auto [t0_deg, t1_deg] : {std::pair{0.0, 1.0}, {1.0, 2.0}, {2.0, 5.0}, {5.0, 10.0}, {10.0, 20.0}}) {
-    const double c0 = std::cos(t1_deg * kDeg), c1 = std::cos(t0_deg * kDeg), e = expected(c0, c1);
+    const double c0 = std::cos(t1_deg * kDegToRad), c1 = std::cos(t0_deg * kDegToRad), e = expected(c0, c1);
     EXPECT_NEAR(count(c0, c1), e, 4.0 * std::sqrt(e)) << t0_deg << "-" << t1_deg << " deg";
   }
 }

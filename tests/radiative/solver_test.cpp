@@ -1,4 +1,5 @@
 // The reference solver against analytic limits, conservation, symmetry and its own consistency.
+#include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
 
 #include <algorithm>
@@ -19,7 +20,6 @@
 namespace skyrender {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
 // nu of a view (zenith theta, azimuth phi from the sun's) with the sun at zenith theta_s.

@@ -19,7 +19,7 @@
 
 #include "core/common/earth.h"
 #include "core/common/error.h"
-#include "raytrace/heightfield.h"
+#include "core/terrain/heightfield.h"
 
 namespace skyrender {
 
@@ -30,7 +30,7 @@ void PrintTo(TerrainGeometryKind kind, std::ostream* os) {
 
 namespace {
 
-constexpr double kDegToRad = earth::kPi / 180.0;
+constexpr double kDegToRad = kPi / 180.0;
 
 struct Ray {
   glm::dvec3 org, dir;

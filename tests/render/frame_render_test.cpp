@@ -16,7 +16,7 @@
 #include "core/common/error.h"
 #include "core/config/scene_loader.h"
 #include "core/output/image_writers.h"
-#include "core/registry/model_registry.h"
+#include "core/sky/model_registry.h"
 #include "core/render/frame_renderer.h"
 #include "core/render/sequence.h"
 #include "core/scene/flight_path.h"

@@ -1,0 +1,65 @@
+#pragma once
+// ReferenceModel: the `reference` AtmosphereModel (cli.md, "Models"): the spectral solver of the
+// reference atmosphere behind the common model interface.
+//   * prepare() builds one ViewTable per frame (sky radiance and aerial perspective over all view
+//     directions) and only when the conditions changed; a new turbidity selects another
+//     ReferenceSolver, kept in memory (and its tables on disk) for when it comes back;
+//   * sky_radiance() / segment() read the view table (Rgb = spectrum_to_rgb of the spectra);
+//   * sky_spectrum() / segment_spectrum() answer exactly (one ray march each, ~10 us).
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "core/sky/atmosphere_model.h"
+#include "core/radiative/reference_solver.h"
+#include "core/radiative/view_table.h"
+
+namespace skyrender {
+
+struct ReferenceModelSettings {
+  std::filesystem::path cache_dir;  // precomputed tables; empty = no disk cache
+  int scattering_orders = 0;        // 0 = converged
+  double resolution_scale = 1.0;    // of the precomputed tables
+  ViewTableSizes view_table{};      // of the per-frame table
+};
+
+class ReferenceModel : public AtmosphereModel {
+ public:
+  static constexpr double kMaxAltitude_m = 60e3;
+  static constexpr double kMaxSunZenith_deg = 96.0;
+
+  ReferenceModel(const AtmosphereParameters& parameters, const ReferenceModelSettings& settings);
+
+  std::string_view name() const override { return "reference"; }
+  std::string valid_range() const override;
+  std::optional<std::string> refuse(const SkyConditions& c) const override;
+  bool prepare(const SkyConditions& conditions) override;
+
+  Rgb sky_radiance(const glm::dvec3& view_sun_frame) const override;
+  SegmentLight segment(const glm::dvec3& view_sun_frame, double length_m) const override;
+  std::optional<Spectrum> sky_spectrum(const glm::dvec3& view_sun_frame) const override;
+  std::optional<SegmentSpectrum> segment_spectrum(const glm::dvec3& view_sun_frame, double length_m) const override;
+
+  // The solver of the current conditions' turbidity (valid after prepare()): sky and sun
+  // irradiance for the renderer's lighting, spectral answers for any geometry.
+  const ReferenceSolver& solver() const { return *current_; }
+  // The solver of any turbidity (built or loaded on first use, then kept).
+  const ReferenceSolver& solver_for(double turbidity);
+
+ private:
+  Atmosphere base_;
+  ReferenceModelSettings settings_;
+  std::map<double, std::unique_ptr<ReferenceSolver>> solvers_;
+  const ReferenceSolver* current_ = nullptr;
+  std::unique_ptr<ViewTable> view_;
+  std::optional<SkyConditions> last_;
+  double r_m_ = 0.0, mu_s_ = 1.0;
+
+  // (r, mu, mu_s, nu) of a sun-frame view direction.
+  void geometry(const glm::dvec3& view, double& mu, double& nu) const;
+};
+
+std::unique_ptr<AtmosphereModel> make_reference_model(const AtmosphereParameters& parameters,
+                                                      const ReferenceModelSettings& settings);
+
+}  // namespace skyrender

@@ -1,0 +1,7 @@
+# Tests of the analytic baseline models (core/sky/analytic). All fast (well under a second each).
+skyrender_add_gtest(sky_analytic_tests
+  SOURCES shared_conventions_test.cpp
+          hoffman_preetham_model_test.cpp
+          preetham_model_test.cpp
+          nielsen_model_test.cpp
+  LIBS sr_sky_analytic)

@@ -1,0 +1,102 @@
+// The `reference` model behind the AtmosphereModel interface: names, refusals, prepare(), and
+// the per-frame view table against the exact spectral answers.
+#include "core/common/math_constants.h"
+#include "core/sky/reference/reference_model.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "core/common/error.h"
+#include "core/spectral/spectral_data.h"
+
+namespace skyrender {
+namespace {
+
+
+ReferenceModelSettings coarse() {
+  ReferenceModelSettings s;
+  s.resolution_scale = 0.6;  // consistency, not accuracy, is tested here
+  return s;
+}
+
+glm::dvec3 direction(double theta_deg, double phi_deg) {
+  return {std::sin(theta_deg * kDegToRad) * std::cos(phi_deg * kDegToRad), std::sin(theta_deg * kDegToRad) * std::sin(phi_deg * kDegToRad),
+          std::cos(theta_deg * kDegToRad)};
+}
+
+TEST(ReferenceModel, NameRangeAndRefusals) {
+  ReferenceModel m(AtmosphereParameters{}, coarse());
+  EXPECT_EQ(m.name(), "reference");
+  EXPECT_FALSE(m.valid_range().empty());
+  EXPECT_FALSE(m.refuse({0.0, 0.0, 3.0}).has_value());
+  EXPECT_FALSE(m.refuse({60000.0, 96.0 * kDegToRad, 10.0}).has_value());
+  EXPECT_TRUE(m.refuse({60001.0, 0.0, 3.0}).has_value());
+  EXPECT_TRUE(m.refuse({-1.0, 0.0, 3.0}).has_value());
+  EXPECT_TRUE(m.refuse({1000.0, 96.5 * kDegToRad, 3.0}).has_value());
+  EXPECT_TRUE(m.refuse({1000.0, 10 * kDegToRad, 0.5}).has_value());
+  EXPECT_THROW(m.prepare({1000.0, 97.0 * kDegToRad, 3.0}), InputError);
+  EXPECT_TRUE(make_reference_model(AtmosphereParameters{}, coarse()) != nullptr);
+}
+
+TEST(ReferenceModel, PrepareRebuildsOnlyWhenConditionsChange) {
+  ReferenceModel m(AtmosphereParameters{}, coarse());
+  const SkyConditions a{2000.0, 40 * kDegToRad, 3.0};
+  EXPECT_TRUE(m.prepare(a));
+  EXPECT_FALSE(m.prepare(a));
+  EXPECT_EQ(m.rebuild_count(), 1u);
+  SkyConditions b = a;
+  b.turbidity = 5.0;
+  EXPECT_TRUE(m.prepare(b));
+  const ReferenceSolver* five = &m.solver();
+  EXPECT_TRUE(m.prepare(a));  // back to turbidity 3: its solver is reused
+  EXPECT_TRUE(m.prepare(b));
+  EXPECT_EQ(&m.solver(), five);
+  EXPECT_EQ(m.rebuild_count(), 4u);
+  EXPECT_DOUBLE_EQ(m.solver().atmosphere().turbidity(), 5.0);
+}
+
+// Per-pixel answers from the view table against spectrum_to_rgb of the exact spectra: luminance
+// within 2 % (1 % RMS) over the sky and the ground, and mirror symmetric about the sun's plane.
+TEST(ReferenceModel, ViewTableMatchesExactSpectra) {
+  ReferenceModel m(AtmosphereParameters{}, coarse());
+  ASSERT_TRUE(m.prepare({3000.0, 60 * kDegToRad, 3.0}));
+  double sum2 = 0.0;
+  int n = 0;
+  for (double th = 1.3; th < 180.0; th += 7.1) {
+    for (double ph = 2.1; ph < 360.0; ph += 23.7) {
+      const glm::dvec3 v = direction(th, ph);
+      const Rgb table = m.sky_radiance(v);
+      const Rgb exact = spectrum_to_rgb(*m.sky_spectrum(v));
+      const double e = luminance(table) / luminance(exact) - 1.0;
+      EXPECT_NEAR(e, 0.0, 0.02) << th << " " << ph;
+      sum2 += e * e;
+      ++n;
+      const Rgb mirrored = m.sky_radiance({v.x, -v.y, v.z});
+      EXPECT_EQ(mirrored, table);
+      // Aerial perspective of a 4 km segment.
+      const SegmentLight s = m.segment(v, 4000.0);
+      const SegmentSpectrum ss = *m.segment_spectrum(v, 4000.0);
+      EXPECT_NEAR(luminance(s.inscatter) / luminance(spectrum_to_rgb(ss.inscatter)), 1.0, 0.02) << th << " " << ph;
+      EXPECT_NEAR(s.transmittance.g, rgb_transmittance(ss.transmittance).g, 2e-3) << th << " " << ph;
+    }
+  }
+  EXPECT_LT(std::sqrt(sum2 / n), 0.01);
+}
+
+TEST(ReferenceModel, RgbTransmittanceOfSunlitWhite) {
+  const Rgb one = rgb_transmittance(Spectrum(1.0));
+  EXPECT_NEAR(one.r, 1.0f, 1e-6f);
+  EXPECT_NEAR(one.g, 1.0f, 1e-6f);
+  EXPECT_NEAR(one.b, 1.0f, 1e-6f);
+  const Rgb half = rgb_transmittance(Spectrum(0.5));
+  EXPECT_NEAR(half.g, 0.5f, 1e-6f);
+  Spectrum blue_loss;
+  for (std::size_t i = 0; i < kSpectrumSamples; ++i) blue_loss[i] = std::exp(-0.5 * std::pow(wavelength_nm(i) / 550.0, -4.0));
+  const Rgb t = rgb_transmittance(blue_loss);
+  EXPECT_LT(t.b, t.g);
+  EXPECT_LT(t.g, t.r);
+}
+
+}  // namespace
+}  // namespace skyrender
