@@ -1,4 +1,4 @@
-// skyrender: the command line (../shared/spec/cli.md is the contract). This file only parses; the
+// skyrender: the command line (docs/spec/cli.md is the contract). This file only parses; the
 // work of each command is a function in cli/commands/.
 #include <CLI/CLI.hpp>
 
@@ -13,6 +13,7 @@
 #include "cli/commands/render.h"
 #include "cli/commands/sky.h"
 #include "core/common/error.h"
+#include "core/sky/model_registry.h"
 
 namespace sr = skyrender;
 
@@ -26,8 +27,9 @@ int main(int argc, char** argv) {
     return 3;
   }
 #endif
-  CLI::App app{"skyrender: batch renderer of daylight skies and aerial perspective for flight simulation.\n"
-               "Models: reference, thesis, hoffman-preetham, nielsen, preetham, none (see README)."};
+  // The model list comes from the one registry (core/sky/model_registry.h).
+  CLI::App app{"skyrender: batch renderer of daylight skies and aerial perspective for flight simulation.\nModels (--model, "
+               "scene model.name):\n" + sr::model_help_text()};
   app.set_version_flag("--version", std::string("skyrender ") + SKYRENDER_VERSION);
   app.require_subcommand(1);
   int exit_code = 0;
@@ -99,7 +101,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
-    return code == 0 ? 0 : 2;  // usage errors are bad input (cli.md: exit 2)
+    return code == 0 ? 0 : 2;  // usage errors are bad input (docs/spec/cli.md: exit 2)
   }
   return exit_code;
 }

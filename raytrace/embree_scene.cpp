@@ -71,7 +71,7 @@ EmbreeScene::EmbreeScene(const Heightfield& terrain, TerrainGeometryKind kind) {
   const auto t_setup = Clock::now();
   stats_.kind = kind;
   // No device configuration string: in particular no "threads=N", which would cap TBB for the
-  // whole process (deps.md pitfall 5). Builds run in the caller's TBB arena.
+  // whole process (docs/spec/dependencies.md pitfall 5). Builds run in the caller's TBB arena.
   device_.reset(rtcNewDevice(nullptr));
   if (!device_) throw RunError("Embree: cannot create a device (error " + std::to_string(int(rtcGetDeviceError(nullptr))) + ")");
   rtcSetDeviceErrorFunction(device_.get(), on_error, &errors_);

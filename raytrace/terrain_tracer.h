@@ -71,7 +71,7 @@ class TerrainTracer {
   virtual ~TerrainTracer() = default;
 
   // Builds the Embree device and scene once (per sequence). Uses the process's TBB arena for
-  // threads (never a "threads=N" device string; see ../shared/notes/deps.md pitfall 5).
+  // threads (never a "threads=N" device string; see docs/spec/dependencies.md pitfall 5).
   // Throws InputError for a heightfield that makes no scene (under 2x2 samples, height array of
   // the wrong size), RunError when Embree fails. docs/raytrace.md compares the two kinds.
   static std::unique_ptr<TerrainTracer> create(const Heightfield& terrain,

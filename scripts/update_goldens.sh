@@ -4,7 +4,7 @@
 # frame that changed, so that a change of look is a reviewed commit:
 #   scripts/update_goldens.sh [path/to/skyrender]        (default: build/skyrender)
 #   MODELS="thesis" scripts/update_goldens.sh ...         (only these models)
-# Models: the contract's (cli.md); a model this build cannot make (the thesis model without its
+# Models: the contract's (docs/spec/cli.md); a model this build cannot make (the thesis model without its
 # shipped LUT) is recorded as refused with its message, and the golden test checks it still is.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"

@@ -1,6 +1,6 @@
 #pragma once
 // `skyrender bake [--config FILE.yaml] --out FILE.lut [--report FILE.csv] [--threads N]`
-// (cli.md): simulate every LUT cell, fit the Perez parameters, write the LUT (and the report).
+// (docs/spec/cli.md): simulate every LUT cell, fit the Perez parameters, write the LUT (and the report).
 // Parsed in cli/main.cpp; needs sr_thesis.
 #include <string>
 

@@ -1,5 +1,5 @@
 #pragma once
-// `skyrender bench SUITE.yaml --out DIR [--threads N]` (docs/bench.md; contract in cli.md).
+// `skyrender bench SUITE.yaml --out DIR [--threads N]` (docs/bench.md; contract in docs/spec/cli.md).
 #include <string>
 
 namespace skyrender {

@@ -1,6 +1,6 @@
 #pragma once
 // `skyrender diff A B [--out DIFF.exr] [--max-mean-de2000 X] [--max-abs Y] [--max-rel R]`
-// (cli.md): compares two frames (EXR with EXR, PNG with PNG; core/compare/image_diff.h), prints
+// (docs/spec/cli.md): compares two frames (EXR with EXR, PNG with PNG; core/compare/image_diff.h), prints
 // one summary line on stdout and optionally writes a false-colour CIEDE2000 image.
 #include <string>
 

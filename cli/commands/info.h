@@ -1,5 +1,5 @@
 #pragma once
-// `skyrender info FILE.lut` (cli.md): the LUT's header, grid, hashes, checksum, fit-error summary
+// `skyrender info FILE.lut` (docs/spec/cli.md): the LUT's header, grid, hashes, checksum, fit-error summary
 // and the thesis model's valid range. Parsed in cli/main.cpp; needs sr_thesis.
 #include <string>
 

@@ -1,7 +1,7 @@
 #pragma once
 // `skyrender sky --model NAME --altitude-m H --sun-zenith-deg S --turbidity T [--lut FILE]
 //                [--directions thesis271|FILE.csv] [--length-m D] --out FILE.csv`
-// Writes the sky sample file of reference-atmosphere.md for any model.
+// Writes the sky sample file of docs/spec/reference-atmosphere.md for any model.
 #include <string>
 #include <vector>
 

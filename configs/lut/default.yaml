@@ -2,7 +2,7 @@
 # choices and the measurements behind them). Every key:
 #   layers_km        the reference layers: observer altitudes whose skies are simulated and fitted
 #                    (the thesis's five); the model interpolates between them (0..30 km).
-#   turbidities      reference-atmosphere.md's T, strictly increasing, covering 1.5..10.
+#   turbidities      docs/spec/reference-atmosphere.md's T, strictly increasing, covering 1.5..10.
 #   sun_zeniths_deg  sun zenith angles at the observer, strictly increasing, 0..96; denser near the
 #                    horizon, where the sky changes fastest with the sun.
 #   directions       thesis271 (the thesis's sky map) or dense (remapped zenith down to the

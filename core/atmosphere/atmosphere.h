@@ -1,5 +1,5 @@
 #pragma once
-// Atmosphere: the reference atmosphere of reference-atmosphere.md (and its variants), as spectral
+// Atmosphere: the reference atmosphere of docs/spec/reference-atmosphere.md (and its variants), as spectral
 // coefficients at an altitude, phase functions, and optical depth / transmittance along straight
 // rays in the spherical shell R_g <= r <= R_t.
 //

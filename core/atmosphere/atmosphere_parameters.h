@@ -1,6 +1,6 @@
 #pragma once
 // The parameters of the atmosphere that every model is built from. The defaults are the
-// canonical reference atmosphere of reference-atmosphere.md, bit for bit; a scene may change
+// canonical reference atmosphere of docs/spec/reference-atmosphere.md, bit for bit; a scene may change
 // any of them (configs/scenes/reference.yaml documents each).
 #include <compare>
 

@@ -1,5 +1,5 @@
 #pragma once
-// One row of bench.csv per scene and model (cli.md, `bench`): the contract's eleven columns in
+// One row of bench.csv per scene and model (docs/spec/cli.md, `bench`): the contract's eleven columns in
 // their order, then this project's extra columns (status, timing split, sky/terrain errors).
 // Numbers that do not exist (no truth, a refused scene, no `none` in the suite) are empty cells.
 #include <string>
@@ -28,7 +28,7 @@ struct BenchRow {
   double mpix_per_s() const { return static_cast<double>(width) * height / 1e6 / (frame_ms_median / 1000.0); }
 };
 
-// The contract's columns, exactly (tests/bench checks them against cli.md).
+// The contract's columns, exactly (tests/bench checks them against docs/spec/cli.md).
 const std::vector<std::string>& bench_csv_contract_columns();
 // The contract's columns then the extra ones, comma-separated, no newline.
 std::string bench_csv_header();

@@ -3,7 +3,7 @@
 //
 // The renderer's world frame: metres, origin on the ground sphere below the terrain centre,
 // +z up there, so the Earth's centre is at (0, 0, -R_g). Altitude is measured above the ground
-// sphere of radius R_g = 6360 km (reference-atmosphere.md, "Geometry").
+// sphere of radius R_g = 6360 km (docs/spec/reference-atmosphere.md, "Geometry").
 #include <algorithm>
 #include <cmath>
 

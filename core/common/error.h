@@ -1,5 +1,5 @@
 #pragma once
-// The two kinds of failure the command line distinguishes (cli.md, "Exit codes"):
+// The two kinds of failure the command line distinguishes (docs/spec/cli.md, "Exit codes"):
 //   InputError   -> exit 2: bad usage, a malformed or out-of-range file, a missing or corrupt file.
 //   RunError     -> exit 3: a failure while running (a solver that did not converge, a write
 //                   that failed on a full disk, ...).

@@ -2,7 +2,7 @@
 // Rgb: a linear Rec.709 / sRGB-primaries triple (D65 white).
 //
 // Every radiance that a model or the renderer passes around is an Rgb in *photometric* units: the
-// linear sRGB of the spectral radiance's CIE XYZ, with XYZ as in reference-atmosphere.md
+// linear sRGB of the spectral radiance's CIE XYZ, with XYZ as in docs/spec/reference-atmosphere.md
 // (X = 683 * sum L xbar * 10 nm), so that luminance(rgb) is cd m^-2. Transmittances are Rgb too
 // (dimensionless, per channel).
 #include <cmath>

@@ -2,7 +2,7 @@
 // DisplayEncoder: scene-linear frames to 8-bit display values through OpenColorIO.
 //   display = OCIO(display, view)( L * exposure_scale ),  exposure_scale = 1 / (1.2 * 2^ev100)
 // then clamped to [0, 1] and quantized by round-to-nearest (no dither: deterministic bytes).
-// The OCIO CPU processor is single-threaded (deps.md), so rows are split across TBB threads;
+// The OCIO CPU processor is single-threaded (docs/spec/dependencies.md), so rows are split across TBB threads;
 // each row is independent, so the bytes do not depend on the thread count.
 #include <cstdint>
 #include <memory>

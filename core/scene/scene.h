@@ -20,8 +20,8 @@ struct OutputSettings {
   bool write_png = true;
   int width = 1280;
   int height = 720;
-  std::string exr_compression = "piz";  // deps.md: 90 ms at 1080p against 165 ms for zip
-  int png_compression_level = 1;        // deps.md: level 1 + SUB filter 72 ms against 560 ms
+  std::string exr_compression = "piz";  // docs/spec/dependencies.md: 90 ms at 1080p against 165 ms for zip
+  int png_compression_level = 1;        // docs/spec/dependencies.md: level 1 + SUB filter 72 ms against 560 ms
 };
 
 struct CameraSettings {

@@ -96,7 +96,7 @@ class AtmosphereModel {
  public:
   virtual ~AtmosphereModel() = default;
 
-  // The model's name as on the command line (cli.md, "Models").
+  // The model's name as on the command line (docs/spec/cli.md, "Models").
   virtual std::string_view name() const = 0;
 
   // A human-readable statement of the range the model is valid or fitted for (printed by

@@ -1,7 +1,7 @@
 #pragma once
 // `none`: no atmosphere. The object colour passes unchanged (transmittance 1, in-scatter 0) and the
 // sky is black. It is the speed floor of a frame: ray casting, shading of the object and writing,
-// with nothing spent on the atmosphere (cli.md, "Models").
+// with nothing spent on the atmosphere (docs/spec/cli.md, "Models").
 #include <memory>
 
 #include "core/sky/atmosphere_model.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Colour conversions fixed by reference-atmosphere.md: CIE XYZ <-> Yxy <-> linear sRGB (Rec.709
+// Colour conversions fixed by docs/spec/reference-atmosphere.md: CIE XYZ <-> Yxy <-> linear sRGB (Rec.709
 // primaries, D65). The XYZ -> RGB matrix is the spec's (IEC 61966-2-1, 4-digit form); RGB -> XYZ
 // is its exact inverse so that a round trip is the identity to double precision.
 #include "core/common/rgb.h"

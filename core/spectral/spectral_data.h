@@ -1,5 +1,5 @@
 #pragma once
-// The spectral facts of the reference atmosphere (reference-atmosphere.md, "Spectrum"), sampled
+// The spectral facts of the reference atmosphere (docs/spec/reference-atmosphere.md, "Spectrum"), sampled
 // at the 48 wavelengths 360..830 nm. Sources (kept with the CSVs in core/spectral/data/):
 //   CIE 1931 2-degree colour matching functions, CVRL ciexyz31 table (5 nm);
 //   extraterrestrial solar irradiance, ASTM G-173 ETR averaged over 10 nm bins;

@@ -1,6 +1,6 @@
 #pragma once
 // Spectrum: a spectral quantity sampled at the 48 wavelengths of the reference atmosphere,
-// lambda_i = 360 + 10 i nm, i = 0..47 (reference-atmosphere.md, "Spectrum"). Point samples, not
+// lambda_i = 360 + 10 i nm, i = 0..47 (docs/spec/reference-atmosphere.md, "Spectrum"). Point samples, not
 // bins. Units are those of the quantity (radiance W m^-2 sr^-1 nm^-1, an optical depth, ...).
 #include <array>
 #include <cmath>

@@ -20,7 +20,7 @@ namespace {
 constexpr int kMinSide = 2;      // a grid needs at least one cell
 constexpr int kMaxSide = 32768;  // keeps vertex indices in 32 bits and the scene within memory
 
-// One line: OIIO's error texts may span several (a diagnostic is one line, cli.md).
+// One line: OIIO's error texts may span several (a diagnostic is one line, docs/spec/cli.md).
 std::string one_line(std::string text) {
   while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
   for (char& c : text)

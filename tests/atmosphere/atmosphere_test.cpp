@@ -1,4 +1,4 @@
-// The reference atmosphere against the sanity figures of reference-atmosphere.md, the published
+// The reference atmosphere against the sanity figures of docs/spec/reference-atmosphere.md, the published
 // US Standard Atmosphere 1976 densities, and independent quadratures of optical depth.
 #include "core/atmosphere/atmosphere.h"
 

@@ -1,4 +1,4 @@
-// `skyrender bench` as scripts meet it: exit codes (cli.md), one-line messages naming the file, the
+// `skyrender bench` as scripts meet it: exit codes (docs/spec/cli.md), one-line messages naming the file, the
 // table on success, nothing written on bad input. Skipped while cli/main.cpp does not register the
 // command yet (docs/bench.md, "Wiring").
 #include <gtest/gtest.h>

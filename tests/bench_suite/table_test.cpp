@@ -1,4 +1,4 @@
-// bench.csv: the header is exactly the contract's (cli.md) followed by the extra columns; rows
+// bench.csv: the header is exactly the contract's (docs/spec/cli.md) followed by the extra columns; rows
 // have as many cells as the header and empty cells where a number does not exist.
 #include <gtest/gtest.h>
 
@@ -25,12 +25,12 @@ TEST(BenchTable, HeaderStartsWithTheContractColumns) {
   EXPECT_EQ(joined, kContract);
 }
 
-// The contract file lives next to the repository (../shared/spec/cli.md); when it is there, the
-// columns in its `bench` paragraph must be ours.
-TEST(BenchTable, HeaderMatchesTheSharedContractFile) {
-  const std::filesystem::path spec = std::filesystem::path(SKYRENDER_SOURCE_DIR) / ".." / "shared" / "spec" / "cli.md";
-  if (!std::filesystem::exists(spec)) GTEST_SKIP() << spec << " is not present";
+// The columns in the `bench` paragraph of the contract (the repository's copy, docs/spec/cli.md)
+// must be ours.
+TEST(BenchTable, HeaderMatchesTheContractFile) {
+  const std::filesystem::path spec = std::filesystem::path(SKYRENDER_SOURCE_DIR) / "docs" / "spec" / "docs/spec/cli.md";
   std::ifstream in(spec);
+  ASSERT_TRUE(in) << spec;
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string text = ss.str();

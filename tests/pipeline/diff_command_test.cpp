@@ -1,4 +1,4 @@
-// `skyrender diff` as scripts meet it (cli.md): one summary line, exit 0 within the thresholds,
+// `skyrender diff` as scripts meet it (docs/spec/cli.md): one summary line, exit 0 within the thresholds,
 // 1 beyond, 2 on bad input with nothing written; the false-colour image; EXR display values are
 // exactly what the renderer's PNG shows.
 #include <gtest/gtest.h>

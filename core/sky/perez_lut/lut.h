@@ -17,7 +17,7 @@ namespace skyrender {
 // The three axes of the table, each strictly increasing.
 struct LutGrid {
   std::vector<double> layer_altitudes_m;  // the reference layers (thesis: 0, 6, 12, 20, 30 km)
-  std::vector<double> turbidities;        // reference-atmosphere.md's T
+  std::vector<double> turbidities;        // docs/spec/reference-atmosphere.md's T
   std::vector<double> sun_zeniths_deg;    // at the observer
   std::size_t cell_count() const { return layer_altitudes_m.size() * turbidities.size() * sun_zeniths_deg.size(); }
   bool operator==(const LutGrid&) const = default;

@@ -7,7 +7,7 @@
 // is left out: it is a tent, not an exponential, and adds < 0.03 to a vertical optical depth):
 //   Rayleigh: eps0 = beta_1um (lambda / 1 um)^-4,                      H = 8 km;
 //   aerosol:  eps0 = (T - 1) tau_R(550) (lambda / 550 nm)^-alpha / H_a, H_a = 1.2 km,
-//             tau_R(550) = beta_1um 0.55^-4 H_R (reference-atmosphere.md), extinction
+//             tau_R(550) = beta_1um 0.55^-4 H_R (docs/spec/reference-atmosphere.md), extinction
 //             (scattering + absorption).
 // The channel wavelengths are the dominant wavelengths of the sRGB primaries: 612, 549, 465 nm.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// ReferenceModel: the `reference` AtmosphereModel (cli.md, "Models"): the spectral solver of the
+// ReferenceModel: the `reference` AtmosphereModel (docs/spec/cli.md, "Models"): the spectral solver of the
 // reference atmosphere behind the common model interface.
 //   * prepare() builds one ViewTable per frame (sky radiance and aerial perspective over all view
 //     directions) and only when the conditions changed; a new turbidity selects another

@@ -1,5 +1,6 @@
 // Against the reference solver (slow: each turbidity's solver precomputes its tables, ~7 s):
-//   * the shipped LUT is what the default bake produces today, byte for byte;
+//   * the shipped LUT is what the default bake produces today: its header, and the cells of two
+//     turbidities re-baked bit for bit;
 //   * its fits converged and their residuals are below the bounds the docs state;
 //   * the thesis sky against the reference at the layer altitudes and between them, for both
 //     altitude interpolations, and between LUT cells (turbidity and sun zenith off the grid).
@@ -24,12 +25,39 @@ namespace {
 constexpr double kDeg = kPi / 180.0;
 const std::string kShippedLut = std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut";
 
-TEST(ShippedLut, IsWhatTheDefaultBakeProduces) {
+// The LUT's header: its input hash is that of the default bake config with today's solver (a
+// change of the grid, the directions, the fit settings, the atmosphere or the solver's version
+// makes it stale), and the file round-trips through the reader and writer bit for bit.
+TEST(ShippedLut, HeaderIsTheDefaultBakesAndTheFileRoundTrips) {
   const BakeConfig config = parse_bake_config(std::string(default_bake_config_yaml()), kDefaultBakeConfigName);
-  const std::string fresh = serialize_lut(bake_lut(config, make_sky_source(config), 0));
   const std::string shipped = read_file(kShippedLut);
-  EXPECT_EQ(lut_checksum(fresh), lut_checksum(shipped));
-  EXPECT_TRUE(fresh == shipped) << "configs/lut/default.lut is stale: re-bake it with the default config";
+  const ThesisLut lut = read_lut(kShippedLut);
+  EXPECT_EQ(lut.input_hash, bake_input_hash(config, make_sky_source(config)))
+      << "configs/lut/default.lut is stale: re-bake it with the default config";
+  EXPECT_TRUE(serialize_lut(lut) == shipped);
+}
+
+// The cells: the bake's chains are independent, one per turbidity (core/bake/bake.cpp), so the
+// first and the last turbidity of the default grid (the clearest and the haziest sky, the latter
+// the solver's hardest case) are re-baked here and must equal the shipped cells bit for bit. The
+// whole file is re-baked by `skyrender bake --out x.lut` followed by `cmp x.lut
+// configs/lut/default.lut` (docs/thesis-model.md); the two turbidities take a quarter of its time.
+TEST(ShippedLut, CellsOfTheFirstAndLastTurbidityAreWhatTheBakeProduces) {
+  const BakeConfig config = parse_bake_config(std::string(default_bake_config_yaml()), kDefaultBakeConfigName);
+  const ThesisLut shipped = read_lut(kShippedLut);
+  const std::vector<double>& turbidities = config.grid.turbidities;
+  ASSERT_GE(turbidities.size(), 2u);
+  BakeConfig ends = config;
+  ends.grid.turbidities = {turbidities.front(), turbidities.back()};
+  const ThesisLut fresh = bake_lut(ends, make_sky_source(ends), 0);
+  const std::size_t layers = config.grid.layer_altitudes_m.size(), suns = config.grid.sun_zeniths_deg.size();
+  const std::size_t shipped_t[2] = {0, turbidities.size() - 1};
+  for (std::size_t k = 0; k < 2; ++k)
+    for (std::size_t l = 0; l < layers; ++l)
+      for (std::size_t s = 0; s < suns; ++s)
+        EXPECT_TRUE(fresh.cell(l, k, s) == shipped.cell(l, shipped_t[k], s))
+            << "cell " << cell_name(config.grid.layer_altitudes_m[l], turbidities[shipped_t[k]], config.grid.sun_zeniths_deg[s])
+            << " differs from configs/lut/default.lut: re-bake it with the default config";
 }
 
 // Stated in docs/thesis-model.md, from the default bake: the Perez function cannot follow the
@@ -112,9 +140,9 @@ TEST(ThesisAgainstReference, BetweenCellsTheInterpolationCostsLessThanTheFit) {
   // enough when (a) is not much worse than (b).
   const ThesisLut lut = read_lut(kShippedLut);
   std::printf("| altitude km | T | sun zenith deg | interpolated median | p95 | fitted here median | p95 |\n");
-  for (double T : {5.0, 3.0})
+  for (double T : {5.0, 3.0}) {
+    auto reference = make_reference_sky_source(AtmosphereParameters{}, T);  // its tables: once per T
     for (double sun : {35.0, 62.5, 84.5, 89.5}) {
-      auto reference = make_reference_sky_source(AtmosphereParameters{}, T);
       for (double h_km : {0.0, 12.0}) {
         const SkyConditions c{h_km * 1000.0, sun * kDeg, T};
         ThesisModel model(lut, AtmosphereParameters{}, AltitudeInterpolation::kLogLuminance, "default.lut");
@@ -132,6 +160,7 @@ TEST(ThesisAgainstReference, BetweenCellsTheInterpolationCostsLessThanTheFit) {
         EXPECT_LT(interpolated.median, direct.median + 0.03) << h_km << " " << T << " " << sun;
       }
     }
+  }
 }
 
 }  // namespace
