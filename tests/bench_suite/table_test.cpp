@@ -28,7 +28,7 @@ TEST(BenchTable, HeaderStartsWithTheContractColumns) {
 // The columns in the `bench` paragraph of the contract (the repository's copy, docs/spec/cli.md)
 // must be ours.
 TEST(BenchTable, HeaderMatchesTheContractFile) {
-  const std::filesystem::path spec = std::filesystem::path(SKYRENDER_SOURCE_DIR) / "docs" / "spec" / "docs/spec/cli.md";
+  const std::filesystem::path spec = std::filesystem::path(SKYRENDER_SOURCE_DIR) / "docs" / "spec" / "cli.md";
   std::ifstream in(spec);
   ASSERT_TRUE(in) << spec;
   std::stringstream ss;

@@ -94,7 +94,7 @@ TEST(Contract, EveryCommandAndOptionOfTheContractIsInTheHelp) {
 TEST(Contract, EveryCommandOfTheHelpIsInTheContract) {
   const auto commands = contract_commands(read_text(std::string(SKYRENDER_SOURCE_DIR) + "/docs/spec/cli.md"));
   const std::string help = run_stdout("--help");
-  const std::size_t start = help.find("SUBCOMMANDS:");
+  const std::size_t start = help.find("Subcommands:");
   ASSERT_NE(start, std::string::npos) << help;
   std::istringstream lines(help.substr(start));
   std::string line;
