@@ -51,6 +51,11 @@ ThesisModel::ThesisModel(ThesisLut lut, const AtmosphereParameters& atmosphere, 
                      "`skyrender bake` for these atmosphere parameters)");
   if (lut_.cells.size() != lut_.grid.cell_count() || lut_.grid.layer_altitudes_m.empty())
     throw InputError(lut_name_ + ": the LUT's cells do not match its grid");
+  char hashes[80];
+  std::snprintf(hashes, sizeof hashes, " input 0x%016llx checksum 0x%016llx", static_cast<unsigned long long>(lut_.input_hash),
+                static_cast<unsigned long long>(lut_checksum(serialize_lut(lut_))));
+  identity_ = "thesis LUT " + std::filesystem::path(lut_name_).filename().string() + " v" + std::to_string(kLutFormatVersion) +
+              hashes + " from " + lut_.solver_name + " " + lut_.solver_version;
   layers_.resize(lut_.grid.layer_altitudes_m.size());
 }
 

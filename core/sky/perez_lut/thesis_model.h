@@ -39,6 +39,10 @@ class ThesisModel final : public AtmosphereModel {
 
   std::string_view name() const override { return "thesis"; }
   std::string valid_range() const override;
+  // The LUT's identity: its file name, format version, input hash (every input of the bake),
+  // checksum and the solver that simulated it ("thesis LUT default.lut v1 input 0x... checksum
+  // 0x... from reference v5 ...").
+  std::string identity() const override { return identity_; }
   std::optional<std::string> refuse(const SkyConditions& c) const override;
   bool prepare(const SkyConditions& c) override;
   Rgb sky_radiance(const glm::dvec3& view_sun_frame) const override;
@@ -53,6 +57,7 @@ class ThesisModel final : public AtmosphereModel {
   Yxy sky_yxy_direct(const glm::dvec3& view_sun_frame) const;
 
  private:
+  std::string identity_;
   struct LayerSky {  // one reference layer's Perez sky for the current (T, sun zenith)
     std::array<PerezGradation, 3> gradation;  // (s, b) per channel (perez.h)
     std::array<PerezCoefficients, 3> perez;   // C, D, E per channel (A, B unused)

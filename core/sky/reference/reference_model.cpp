@@ -1,10 +1,14 @@
 #include "core/sky/reference/reference_model.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/common/fnv1a.h"
 #include "core/common/math_constants.h"
+#include "core/common/text.h"
+#include "core/radiative/table_cache.h"
 
 namespace skyrender {
 namespace {
@@ -12,6 +16,17 @@ namespace {
 
 ReferenceModel::ReferenceModel(const AtmosphereParameters& parameters, const ReferenceModelSettings& settings)
     : base_(parameters), settings_(settings) {}
+
+std::string ReferenceModel::identity() const {
+  AtmosphereParameters p = base_.parameters();
+  p.turbidity = 0.0;  // per frame, in the metadata
+  Fnv1a64 h;
+  h.str(scattering_cache_key(p, TableSizes::scaled(settings_.resolution_scale), settings_.scattering_orders));
+  char atmosphere[40];
+  std::snprintf(atmosphere, sizeof atmosphere, "0x%016llx", static_cast<unsigned long long>(h.value()));
+  return "reference solver " + reference_solver_version() + " orders " + std::to_string(settings_.scattering_orders) +
+         " resolution " + format_number(settings_.resolution_scale) + " atmosphere " + atmosphere;
+}
 
 std::string ReferenceModel::valid_range() const {
   return "reference: observer altitude 0-60 km, sun zenith 0-96 deg, any turbidity >= 1 (validated 1.5-10), "

@@ -32,6 +32,9 @@ class ReferenceModel : public AtmosphereModel {
 
   std::string_view name() const override { return "reference"; }
   std::string valid_range() const override;
+  // The solver's version and table settings and a hash of the atmosphere (all but the turbidity,
+  // which the frame metadata carries): what makes its answers what they are.
+  std::string identity() const override;
   std::optional<std::string> refuse(const SkyConditions& c) const override;
   bool prepare(const SkyConditions& conditions) override;
 

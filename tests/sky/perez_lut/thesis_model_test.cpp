@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/common/earth.h"
 #include "core/common/math_constants.h"
@@ -87,6 +88,26 @@ TEST(ThesisModel, FiniteAtTheHardCases) {
           }
         }
   }
+}
+
+// Provenance (frame metadata, run.json): the identity names the LUT file, its format version,
+// input hash, checksum and solver, and differs between two LUTs.
+TEST(ThesisModel, IdentityNamesTheLutAndChangesWithIt) {
+  const std::string path = std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut";
+  const ThesisLut shipped = read_lut(path);
+  const ThesisModel a(shipped, AtmosphereParameters{}, AltitudeInterpolation::kLogLuminance, path);
+  const ThesisModel b = make_model();
+  char input[24];
+  std::snprintf(input, sizeof input, "0x%016llx", static_cast<unsigned long long>(shipped.input_hash));
+  EXPECT_NE(a.identity().find("default.lut"), std::string::npos) << a.identity();
+  EXPECT_NE(a.identity().find(input), std::string::npos) << a.identity();
+  EXPECT_NE(a.identity().find(shipped.solver_version), std::string::npos) << a.identity();
+  EXPECT_EQ(a.identity().find(SKYRENDER_SOURCE_DIR), std::string::npos) << "no absolute path: " << a.identity();
+  EXPECT_NE(a.identity(), b.identity());
+  ThesisLut changed = shipped;
+  changed.cells[0].zenith_Y_cd_m2 *= 1.0 + 1e-12;  // one value of one cell: another checksum
+  const ThesisModel c(changed, AtmosphereParameters{}, AltitudeInterpolation::kLogLuminance, path);
+  EXPECT_NE(a.identity(), c.identity());
 }
 
 TEST(ThesisModel, FiniteAtTheHardCasesOnTheShippedLut) {

@@ -39,6 +39,22 @@ TEST(ReferenceModel, NameRangeAndRefusals) {
   EXPECT_TRUE(make_reference_model(AtmosphereParameters{}, coarse()) != nullptr);
 }
 
+// Provenance (frame metadata, run.json): the solver's version and settings and the atmosphere,
+// not the turbidity (per frame in the metadata); it changes when any of them does.
+TEST(ReferenceModel, IdentityNamesTheSolverAndChangesWithTheAtmosphere) {
+  const ReferenceModel a(AtmosphereParameters{}, coarse());
+  EXPECT_NE(a.identity().find(reference_solver_version()), std::string::npos) << a.identity();
+  AtmosphereParameters hazier;
+  hazier.turbidity = 7.0;
+  EXPECT_EQ(ReferenceModel(hazier, coarse()).identity(), a.identity());
+  AtmosphereParameters other;
+  other.aerosol_g = 0.7;
+  EXPECT_NE(ReferenceModel(other, coarse()).identity(), a.identity());
+  ReferenceModelSettings orders = coarse();
+  orders.scattering_orders = 2;
+  EXPECT_NE(ReferenceModel(AtmosphereParameters{}, orders).identity(), a.identity());
+}
+
 TEST(ReferenceModel, PrepareRebuildsOnlyWhenConditionsChange) {
   ReferenceModel m(AtmosphereParameters{}, coarse());
   const SkyConditions a{2000.0, 40 * kDegToRad, 3.0};
