@@ -3,14 +3,15 @@
 # the top CMakeLists), in build-asan/ (RelWithDebInfo: -O2 -g, so stacks have lines and the
 # physics tests stay within their time limits):
 #   scripts/test-sanitize.sh [--with-slow] [extra ctest arguments]
-# Tests labelled `slow` are left out unless --with-slow (under ASan they take several times
-# longer: docs/pipeline.md, "Sanitizers"). Any report aborts the test that triggered it
-# (-fno-sanitize-recover=undefined, ASan aborts by default), so the suite fails.
+# Tests labelled `slow` or `heavy` are neither built nor run here (tests/CMakeLists.txt; under ASan
+# they take several times longer: docs/pipeline.md, "Sanitizers"); --with-slow drops the label
+# filter. Any report aborts the test that triggered it (-fno-sanitize-recover=undefined, ASan
+# aborts by default), so the suite fails.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build-asan"
 jobs="${JOBS:-2}"
-label_args=(-LE slow)
+label_args=(-LE "slow|heavy")
 if [[ "${1:-}" == "--with-slow" ]]; then
   label_args=()
   shift

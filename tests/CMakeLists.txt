@@ -1,10 +1,18 @@
 # Tests: one GoogleTest executable per area. Labels: "slow" marks physics checks that take more
-# than a few seconds (they stay in CI; `ctest -LE slow` skips them locally).
+# than a few seconds (they stay in CI's Release suite; `ctest -LE slow` skips them locally);
+# "heavy" marks fast-enough physics checks whose cost under the sanitizers is the full-resolution
+# spectral solver (CI runs them in the Release suite only).
 include(GoogleTest)
 
 # skyrender_add_gtest(NAME SOURCES a.cpp b.cpp LIBS sr_x sr_y [LABELS slow] [TIMEOUT s])
 function(skyrender_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  # The sanitizer build (scripts/test-sanitize.sh) runs neither the `slow` physics checks nor the
+  # `heavy` ones (physics at full table resolution, whose code the lighter tests run under the
+  # sanitizers too): it does not build them either, which keeps CI within its time on slow CPUs.
+  if(SKYRENDER_SANITIZE AND ("slow" IN_LIST ARG_LABELS OR "heavy" IN_LIST ARG_LABELS))
+    return()
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main skyrender_warnings)
   target_compile_definitions(${name} PRIVATE SKYRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
