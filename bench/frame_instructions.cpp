@@ -8,9 +8,9 @@
 
 #include <tbb/global_control.h>
 
-#include "core/common/earth.h"
 #include "core/config/scene_loader.h"
 #include "core/sky/model_registry.h"
+#include "core/render/frame_plan.h"
 #include "core/render/frame_renderer.h"
 #include "core/scene/flight_path.h"
 #include "core/shade/reference_lighting.h"
@@ -35,12 +35,7 @@ int main(int argc, char** argv) {
   build.atmosphere = scene.atmosphere;
   auto model = sr::make_model(model_name, build);
   const sr::FlightPath flight(scene.flight, scene.sun);
-  sr::FrameSetup setup;
-  setup.pose = flight.pose(0.0);
-  setup.vertical_fov_deg = scene.camera.vertical_fov_deg;
-  setup.sun_world = flight.sun(0.0).world();
-  setup.conditions.observer_altitude_m = sr::earth::altitude_m(setup.pose.position_world);
-  setup.conditions.sun_zenith_rad = std::acos(glm::dot(sr::earth::up(setup.pose.position_world), setup.sun_world));
+  sr::FrameSetup setup = sr::make_frame_setup(flight.pose(0.0), scene.camera.vertical_fov_deg, flight.sun(0.0));
   setup.conditions.turbidity = scene.atmosphere.turbidity;
   sr::FrameRenderer renderer(width, height, &terrain, tracer.get(), lighting, scene.terrain.shadows, sr::Rgb(0.1f));
   sr::FrameImage image;

@@ -23,11 +23,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "core/common/earth.h"
 #include "core/config/scene_loader.h"
 #include "core/output/display_encoder.h"
 #include "core/output/image_writers.h"
 #include "core/sky/model_registry.h"
+#include "core/render/frame_plan.h"
 #include "core/render/frame_renderer.h"
 #include "core/scene/flight_path.h"
 #include "core/shade/reference_lighting.h"
@@ -53,12 +53,7 @@ struct Fixture {
     raw = std::make_unique<sr::EmbreeScene>(terrain, sr::TerrainGeometryKind::kTriangles);
     lighting = std::make_unique<sr::Lighting>(sr::make_reference_lighting(scene.atmosphere, sr::default_cache_dir()));
     const sr::FlightPath flight(scene.flight, scene.sun);
-    setup.pose = flight.pose(0.0);
-    setup.vertical_fov_deg = scene.camera.vertical_fov_deg;
-    setup.sun_world = flight.sun(0.0).world();
-    const glm::dvec3 up = sr::earth::up(setup.pose.position_world);
-    setup.conditions.observer_altitude_m = sr::earth::altitude_m(setup.pose.position_world);
-    setup.conditions.sun_zenith_rad = std::acos(glm::dot(up, setup.sun_world));
+    setup = sr::make_frame_setup(flight.pose(0.0), scene.camera.vertical_fov_deg, flight.sun(0.0));
     setup.conditions.turbidity = scene.atmosphere.turbidity;
     const sr::PinholeCamera cam(setup.pose, setup.vertical_fov_deg, kWidth, kHeight);
     const glm::dvec3 o = setup.pose.position_world;

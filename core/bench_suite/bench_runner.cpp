@@ -23,6 +23,7 @@
 #include "core/output/image_writers.h"
 #include "core/output/run_log.h"
 #include "core/sky/model_registry.h"
+#include "core/render/frame_plan.h"
 #include "core/render/frame_renderer.h"
 #include "core/scene/flight_path.h"
 #include "core/shade/reference_lighting.h"
@@ -112,13 +113,9 @@ class ModelSet {
 // ---- one scene --------------------------------------------------------------------------------
 
 FrameSetup scene_setup(const BenchSuite& suite, const BenchScene& sc) {
-  FrameSetup setup;
   const glm::dvec3 position = earth::map_to_world(sc.x_m, sc.y_m, sc.altitude_m);
-  setup.pose = from_angles(position, sc.heading_deg, sc.pitch_deg, 0.0);
-  setup.vertical_fov_deg = suite.vertical_fov_deg;
-  setup.sun_world = SunDirection{sc.sun_zenith_deg, sc.sun_azimuth_deg}.world();
-  setup.conditions.observer_altitude_m = earth::altitude_m(position);
-  setup.conditions.sun_zenith_rad = std::acos(std::clamp(glm::dot(earth::up(position), setup.sun_world), -1.0, 1.0));
+  FrameSetup setup = make_frame_setup(from_angles(position, sc.heading_deg, sc.pitch_deg, 0.0), suite.vertical_fov_deg,
+                                      SunDirection{sc.sun_zenith_deg, sc.sun_azimuth_deg});
   setup.conditions.turbidity = sc.turbidity;
   return setup;
 }
