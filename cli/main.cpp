@@ -1,4 +1,4 @@
-// skyrender: the command line (../shared/spec/cli.md is the contract). This file only parses; the
+// skyrender: the command line (docs/spec/cli.md is the contract). This file only parses; the
 // work of each command is a function in cli/commands/.
 #include <CLI/CLI.hpp>
 
@@ -13,6 +13,8 @@
 #include "cli/commands/render.h"
 #include "cli/commands/sky.h"
 #include "core/common/error.h"
+#include "core/common/text.h"
+#include "core/scene/limits.h"
 
 namespace sr = skyrender;
 
@@ -37,26 +39,44 @@ int main(int argc, char** argv) {
   CLI::App* r = app.add_subcommand("render", "Render a flight sequence: EXR (scene-linear) and/or PNG (OCIO) frames, fps.csv, run.json");
   r->add_option("scene", render.scene_file, "Scene YAML (every key documented in configs/scenes/reference.yaml)")->required();
   r->add_option("--out", render.out_dir, "Output folder (default: the scene's output.dir)");
-  r->add_option("--model", render.model, "Atmosphere model, overriding the scene's model.name");
-  r->add_option("--frames", render.frames, "Render frames A to B-1 of the sequence (A:B)");
-  r->add_option("--shard", render.shard, "Render the frames whose index mod N is I (I/N), e.g. for job arrays");
-  r->add_flag("--resume", render.resume, "Skip frames whose files are already complete");
-  r->add_option("--threads", render.threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
-  r->add_option("--width", render.width, "Frame width in pixels, overriding output.width")->check(CLI::Range(1, 16384));
-  r->add_option("--height", render.height, "Frame height in pixels, overriding output.height")->check(CLI::Range(1, 16384));
+  r->add_option("--model", render.model, "Atmosphere model, overriding the scene's model.name (default: the scene's; a wrong name is refused "
+                                         "with the nearest suggested)");
+  r->add_option("--frames", render.frames, "Render frames A to B-1 of the sequence (A:B; A must be a frame of the sequence, B past the end "
+                                           "stops at the last; default: all)");
+  r->add_option("--shard", render.shard, "Render the frames whose index mod N is I (I/N), e.g. for job arrays (default: 0/1, all)");
+  r->add_flag("--resume", render.resume, "Skip frames whose files are already complete (with --formats none there are no files: nothing is "
+                                         "skipped)");
+  r->add_option("--threads", render.threads, "Worker threads, " + std::to_string(sr::kMinThreads) + ".." + std::to_string(sr::kMaxThreads) +
+                                                 " (default: all cores)");
+  r->add_option("--width", render.width, "Frame width in pixels, overriding output.width (default: the scene's; " +
+                                             std::to_string(sr::kMinFrameSide_px) + ".." + std::to_string(sr::kMaxFrameSide_px) +
+                                             ", at most " + std::to_string(sr::kMaxFramePixels) + " pixels a frame)");
+  r->add_option("--height", render.height, "Frame height in pixels, overriding output.height (default: the scene's; " +
+                                               std::to_string(sr::kMinFrameSide_px) + ".." + std::to_string(sr::kMaxFrameSide_px) +
+                                               ", at most " + std::to_string(sr::kMaxFramePixels) + " pixels a frame)");
+  r->add_option("--formats", render.formats, "Images to write, overriding output.formats: exr,png, exr, png or none (none: no images, only "
+                                             "fps.csv and run.json, for timing; default: the scene's)");
   r->callback([&] { exit_code = sr::run_render(render); });
 
   // sky ------------------------------------------------------------------------------------------
   sr::SkyCommandOptions sky;
   CLI::App* s = app.add_subcommand("sky", "Write a sky sample file (CSV: view directions, XYZ, spectra) of any model for one case");
   s->add_option("--model", sky.model, "Model name")->required();
-  s->add_option("--altitude-m", sky.altitude_m, "Observer altitude above the ground, m (0..60000)")->required();
-  s->add_option("--sun-zenith-deg", sky.sun_zenith_deg, "Solar zenith angle at the observer, degrees")->required();
-  s->add_option("--turbidity", sky.turbidity, "Turbidity T (1..20; models state the range they cover)")->required();
+  s->add_option("--altitude-m", sky.altitude_m, "Observer altitude above the ground, m (" + sr::format_number(sr::kMinAltitude_m) + ".." +
+                                                    sr::format_number(sr::kMaxAltitude_m) + ", as a scene's flight)")
+      ->required();
+  s->add_option("--sun-zenith-deg", sky.sun_zenith_deg, "Solar zenith angle at the observer, degrees (" + sr::format_number(sr::kMinSunZenith_deg) +
+                                                            ".." + sr::format_number(sr::kMaxSunZenith_deg) + ", as a scene's sun)")
+      ->required();
+  s->add_option("--turbidity", sky.turbidity, "Turbidity T (" + sr::format_number(sr::kMinTurbidity) + ".." + sr::format_number(sr::kMaxTurbidity) +
+                                                  ", as a scene's atmosphere.turbidity; models state the range they cover)")
+      ->capture_default_str();
   s->add_option("--lut", sky.lut_file, "LUT file for the thesis model (default: the shipped configs/lut/default.lut)");
   s->add_option("--directions", sky.directions, "thesis271 (the thesis's 271-direction sky map) or a CSV view_zenith_deg,view_azimuth_deg")
       ->capture_default_str();
-  s->add_option("--length-m", sky.length_m, "Aerial perspective of the first D metres of each view ray instead of the whole sky");
+  s->add_option("--length-m", sky.length_m, "Aerial perspective of the first D metres of each view ray instead of the whole sky (" +
+                                                sr::format_number(sr::kMinSegmentLength_m) + ".." + sr::format_number(sr::kMaxSegmentLength_m) +
+                                                " m; default: the whole sky)");
   s->add_option("--cache-dir", sky.cache_dir, "Folder of precomputed tables (default: $XDG_CACHE_HOME/skyrender)");
   s->add_option("--out", sky.out_file, "Output CSV")->required();
   s->callback([&] { exit_code = sr::run_sky(sky); });
@@ -66,7 +86,7 @@ int main(int argc, char** argv) {
   CLI::App* bn = app.add_subcommand("bench", "Render every scene of a suite with every model: bench.csv (speed against error vs the truth model), bench.json, frames and error maps");
   bn->add_option("suite", bench.suite_file, "Suite YAML (every key documented in configs/bench/suite.yaml)")->required();
   bn->add_option("--out", bench.out_dir, "Output folder: bench.csv, bench.json, one folder of frames and error maps per scene")->required();
-  bn->add_option("--threads", bench.threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  bn->add_option("--threads", bench.threads, "Worker threads (default: all cores)")->check(CLI::Range(sr::kMinThreads, sr::kMaxThreads));
   bn->callback([&] { exit_code = sr::run_bench(bench); });
 
   // bake -----------------------------------------------------------------------------------------
@@ -75,7 +95,7 @@ int main(int argc, char** argv) {
   b->add_option("--config", bake.config_file, "LUT grid config (default: configs/lut/default.yaml)");
   b->add_option("--out", bake.out_file, "Output LUT file")->required();
   b->add_option("--report", bake.report_file, "Per-cell fit report CSV (RMS and max relative error of Y, max |dx|, |dy|, iterations)");
-  b->add_option("--threads", bake.threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  b->add_option("--threads", bake.threads, "Worker threads (default: all cores)")->check(CLI::Range(sr::kMinThreads, sr::kMaxThreads));
   b->callback([&] { exit_code = sr::run_bake(bake); });
 
   // info -----------------------------------------------------------------------------------------

@@ -6,6 +6,7 @@
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <tuple>
 
 #include <tbb/global_control.h>
 
@@ -13,6 +14,7 @@
 #include "core/common/error.h"
 #include "core/config/scene_loader.h"
 #include "core/render/sequence.h"
+#include "core/scene/limits.h"
 
 namespace skyrender {
 namespace {
@@ -24,43 +26,27 @@ extern "C" void on_signal(int sig) {
   g_stop = true;
 }
 
-bool parse_pair(const std::string& text, char sep, int& a, int& b) {
-  const auto pos = text.find(sep);
-  if (pos == std::string::npos || pos == 0 || pos + 1 == text.size()) return false;
-  try {
-    std::size_t n1 = 0, n2 = 0;
-    a = std::stoi(text.substr(0, pos), &n1);
-    b = std::stoi(text.substr(pos + 1), &n2);
-    return n1 == pos && n2 == text.size() - pos - 1;
-  } catch (...) {
-    return false;
-  }
-}
-
 }  // namespace
 
 int run_render(const RenderCommandOptions& o) {
   return run_command("render", [&] {
+    // The options' own forms first; their values against the scene (frame size, frame range,
+    // model name, formats) are render_sequence's apply_overrides, before anything is built.
     SequenceOptions seq;
     seq.out_dir = o.out_dir;
     seq.model = o.model;
     seq.resume = o.resume;
     seq.width = o.width;
     seq.height = o.height;
+    seq.formats = o.formats;
     seq.progress = ::isatty(STDERR_FILENO) != 0;
-    if (!o.frames.empty()) {
-      int a = 0, b = 0;
-      if (!parse_pair(o.frames, ':', a, b) || a < 0 || b <= a)
-        throw InputError("--frames " + o.frames + ": expected A:B with 0 <= A < B (frames A to B-1)");
-      seq.frames = {a, b};
-    }
-    if (!o.shard.empty()) {
-      if (!parse_pair(o.shard, '/', seq.shard_index, seq.shard_count) || seq.shard_count < 1 || seq.shard_index < 0 ||
-          seq.shard_index >= seq.shard_count)
-        throw InputError("--shard " + o.shard + ": expected I/N with 0 <= I < N");
-    }
+    if (o.frames) seq.frames = parse_frames_option(*o.frames);
+    if (o.shard) std::tie(seq.shard_index, seq.shard_count) = parse_shard_option(*o.shard);
     std::unique_ptr<tbb::global_control> threads;
-    if (o.threads > 0) threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
+    if (o.threads) {
+      check_option_range("--threads", *o.threads, kMinThreads, kMaxThreads);
+      threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, *o.threads);
+    }
 
     const Scene scene = load_scene(o.scene_file);
     std::signal(SIGINT, on_signal);
@@ -73,7 +59,7 @@ int run_render(const RenderCommandOptions& o) {
     }
     std::fprintf(stderr, "skyrender: rendered %d frame(s)%s into %s\n", r.frames_rendered,
                  r.frames_skipped ? (", skipped " + std::to_string(r.frames_skipped) + " complete").c_str() : "",
-                 (o.out_dir.empty() ? scene.output.dir : o.out_dir).c_str());
+                 o.out_dir.value_or(scene.output.dir).c_str());
     return 0;
   });
 }

@@ -10,6 +10,7 @@
 #include "core/common/error.h"
 #include "core/common/math_constants.h"
 #include "core/common/text.h"
+#include "core/scene/limits.h"
 #include "core/sky/model_registry.h"
 #include "core/spectral/color.h"
 #include "core/spectral/spectral_data.h"
@@ -58,12 +59,13 @@ std::vector<ViewDirection> read_directions_csv(const std::string& file) {
 
 int run_sky(const SkyCommandOptions& o) {
   return run_command("sky", [&] {
-    if (!std::isfinite(o.altitude_m) || o.altitude_m < 0 || o.altitude_m > 60000)
-      throw InputError("--altitude-m " + num(o.altitude_m) + ": expected 0..60000 (above the ground, below the top of the atmosphere)");
-    if (!std::isfinite(o.sun_zenith_deg) || o.sun_zenith_deg < 0 || o.sun_zenith_deg > 180)
-      throw InputError("--sun-zenith-deg " + num(o.sun_zenith_deg) + ": expected 0..180");
-    if (!std::isfinite(o.turbidity) || o.turbidity < 1 || o.turbidity > 20) throw InputError("--turbidity " + num(o.turbidity) + ": expected 1..20");
-    if (o.length_m >= 0 && !std::isfinite(o.length_m)) throw InputError("--length-m: expected a finite length");
+    // The scene keys' ranges (core/scene/limits.h): a case `sky` answers is one a render could
+    // meet. The sun zenith here is at the observer, a scene's at the terrain centre; the two
+    // differ by at most the arc of the terrain patch, so one range serves both.
+    check_option_range("--altitude-m", o.altitude_m, kMinAltitude_m, kMaxAltitude_m, "above the ground, below the top of the atmosphere");
+    check_option_range("--sun-zenith-deg", o.sun_zenith_deg, kMinSunZenith_deg, kMaxSunZenith_deg);
+    check_option_range("--turbidity", o.turbidity, kMinTurbidity, kMaxTurbidity);
+    if (o.length_m) check_option_range("--length-m", *o.length_m, kMinSegmentLength_m, kMaxSegmentLength_m);
     const std::vector<ViewDirection> dirs = o.directions == "thesis271" ? thesis_271_directions() : read_directions_csv(o.directions);
 
     ModelBuildOptions build;
@@ -80,9 +82,10 @@ int run_sky(const SkyCommandOptions& o) {
     model->prepare(c);
 
     const bool spectral = model->sky_spectrum(glm::dvec3(0, 0, 1)).has_value();
-    const bool aerial = o.length_m >= 0;
+    const bool aerial = o.length_m.has_value();
+    const double length_m = o.length_m.value_or(0.0);
     std::string out = "# altitude_m=" + num(o.altitude_m) + " sun_zenith_deg=" + num(o.sun_zenith_deg) + " turbidity=" + num(o.turbidity) +
-                      " model=" + o.model + (aerial ? " length_m=" + num(o.length_m) : "") + "\n";
+                      " model=" + o.model + (aerial ? " length_m=" + num(length_m) : "") + "\n";
     if (!model->identity().empty()) out += "# model_identity=" + model->identity() + "\n";
     if (aerial) out += "# X,Y,Z: in-scattered radiance of the segment only (cd/m^2); T: its transmittance\n";
     out += "view_zenith_deg,view_azimuth_deg,X,Y,Z";
@@ -103,7 +106,7 @@ int run_sky(const SkyCommandOptions& o) {
       if (spectral) {
         Spectrum L, T;
         if (aerial) {
-          const SegmentSpectrum s = *model->segment_spectrum(v, o.length_m);
+          const SegmentSpectrum s = *model->segment_spectrum(v, length_m);
           L = s.inscatter, T = s.transmittance;
         } else {
           L = *model->sky_spectrum(v);
@@ -113,7 +116,7 @@ int run_sky(const SkyCommandOptions& o) {
         if (aerial)
           for (std::size_t i = 0; i < kSpectrumSamples; ++i) tail += "," + num(T[i]);
       } else if (aerial) {
-        const SegmentLight s = model->segment(v, o.length_m);
+        const SegmentLight s = model->segment(v, length_m);
         xyz = to_xyz(s.inscatter);
         tail = "," + num(s.transmittance.r) + "," + num(s.transmittance.g) + "," + num(s.transmittance.b);
       } else {

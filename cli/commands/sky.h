@@ -1,7 +1,8 @@
 #pragma once
-// `skyrender sky --model NAME --altitude-m H --sun-zenith-deg S --turbidity T [--lut FILE]
+// `skyrender sky --model NAME --altitude-m H --sun-zenith-deg S [--turbidity T] [--lut FILE]
 //                [--directions thesis271|FILE.csv] [--length-m D] --out FILE.csv`
 // Writes the sky sample file of reference-atmosphere.md for any model.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,7 +15,7 @@ struct SkyCommandOptions {
   double turbidity = 3.0;
   std::string lut_file;
   std::string directions = "thesis271";
-  double length_m = -1.0;  // < 0: sky radiance; >= 0: aerial perspective of the first length_m
+  std::optional<double> length_m;  // not given: sky radiance; given: aerial perspective of the first length_m
   std::string out_file;
   std::string cache_dir;
 };

@@ -9,6 +9,7 @@
 #include "core/common/error.h"
 #include "core/common/text.h"
 #include "core/config/yaml_reader.h"
+#include "core/scene/limits.h"
 #include "core/sky/model_registry.h"
 
 namespace skyrender {
@@ -36,11 +37,13 @@ BenchScene read_scene(YamlMap m, const YAML::Node& node) {
     m.fail_at(name_node, "name", "expected a scene name of letters, digits, '.', '_', '-' (it names a folder), found '" + s.name + "'");
   s.x_m = m.number("x_m", s.x_m, -1e6, 1e6);
   s.y_m = m.number("y_m", s.y_m, -1e6, 1e6);
-  s.altitude_m = m.number("altitude_m", s.altitude_m, 1.0, 60000.0);
+  // At least 1 m rather than the scene's 0: a bench camera stands still, and one on the ground
+  // sphere would see half its frame as ground.
+  s.altitude_m = m.number("altitude_m", s.altitude_m, 1.0, kMaxAltitude_m);
   s.pitch_deg = m.number("pitch_deg", s.pitch_deg, -89.0, 89.0);
-  s.sun_zenith_deg = m.number("sun_zenith_deg", s.sun_zenith_deg, 0.0, 120.0);
+  s.sun_zenith_deg = m.number("sun_zenith_deg", s.sun_zenith_deg, kMinSunZenith_deg, kMaxSunZenith_deg);
   s.sun_azimuth_deg = m.number("sun_azimuth_deg", s.sun_azimuth_deg, -360.0, 720.0);
-  s.turbidity = m.number("turbidity", s.turbidity, 1.0, 20.0);
+  s.turbidity = m.number("turbidity", s.turbidity, kMinTurbidity, kMaxTurbidity);
   const bool has_look = m.has("look"), has_heading = m.has("heading_deg");
   if (has_look == has_heading)
     m.fail_at(has_look ? m.node("look") : node, "look", "give exactly one of look (toward-sun, away-from-sun) or heading_deg");
@@ -61,8 +64,12 @@ BenchSuite parse_suite_document(const std::string& yaml_text, const std::string&
   BenchSuite s;
   s.source_file = file;
   YamlMap top(root, "", file);
+  // Narrower than a scene's frame on purpose: every model renders each bench frame many times
+  // (warm-up, timed, the truth), so a side is at most 8192 (8192x8192 is kMaxFramePixels), and at
+  // least 8 so that a frame holds whole 4x4 ray packets and error percentiles mean something.
   s.width = top.integer("width", s.width, 8, 8192);
   s.height = top.integer("height", s.height, 8, 8192);
+  static_assert(8192L * 8192L <= kMaxFramePixels, "a bench frame must be a frame the renderer accepts");
   s.warmup_frames = top.integer("warmup_frames", s.warmup_frames, 1, 100);
   s.timed_frames = top.integer("timed_frames", s.timed_frames, 5, 1000);
   s.vertical_fov_deg = top.number("vertical_fov_deg", s.vertical_fov_deg, 1.0, 170.0);

@@ -14,8 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMaxAltitude_m = 60000.0;  // the top of the reference atmosphere
-
 std::string resolve(const std::string& base_dir, const std::string& path) {
   if (path.empty() || fs::path(path).is_absolute()) return path;
   return (fs::path(base_dir) / path).lexically_normal().string();
@@ -36,20 +34,17 @@ void read_output(YamlMap m, OutputSettings& o) {
   if (m.has("formats")) {
     const YAML::Node n = m.node("formats");
     if (!n.IsSequence() || n.size() == 0) m.fail_at(n, "formats", "expected a non-empty list of exr, png");
-    o.write_exr = o.write_png = false;
+    ImageFormats formats;
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string f = n[i].IsScalar() ? n[i].Scalar() : "";
-      if (f == "exr") o.write_exr = true;
-      else if (f == "png") o.write_png = true;
-      else yaml_fail(m.file(), n[i].Mark(), m.key_path("formats") + "[" + std::to_string(i) + "]", "expected exr or png, found '" + f + "'");
+      if (const auto why = add_image_format(f, formats)) yaml_fail(m.file(), n[i].Mark(), m.key_path("formats") + "[" + std::to_string(i) + "]", *why);
     }
+    o.write_exr = formats.exr;
+    o.write_png = formats.png;
   }
-  o.width = m.integer("width", o.width, 1, 16384);
-  o.height = m.integer("height", o.height, 1, 16384);
-  if (static_cast<long>(o.width) * o.height > kMaxFramePixels)
-    m.fail_at(m.node("height"), "height",
-              "a " + std::to_string(o.width) + "x" + std::to_string(o.height) + " frame exceeds the limit of " +
-                  std::to_string(kMaxFramePixels) + " pixels");
+  o.width = m.integer("width", o.width, kMinFrameSide_px, kMaxFrameSide_px);
+  o.height = m.integer("height", o.height, kMinFrameSide_px, kMaxFrameSide_px);
+  if (const auto why = frame_size_problem(o.width, o.height)) m.fail_at(m.node("height"), "height", *why);
   o.exr_compression = m.choice("exr_compression", o.exr_compression, {"none", "piz", "zip", "zips", "rle", "dwaa", "b44"});
   o.png_compression_level = m.integer("png_compression_level", o.png_compression_level, 0, 9);
   m.finish();
@@ -59,7 +54,7 @@ FlightKeyframe read_keyframe(YamlMap m) {
   FlightKeyframe k;
   k.time_s = m.number("time_s", 0.0, -1e6, 1e6);
   if (!m.has("position_m")) m.fail_at(YAML::Node(), "position_m", "missing: every keyframe needs position_m [x_m, y_m, altitude_m]");
-  k.position_m = read_vec3(m, "position_m", 0.0, kMaxAltitude_m);
+  k.position_m = read_vec3(m, "position_m", kMinAltitude_m, kMaxAltitude_m);
   const bool has_look = m.has("look_at_m");
   const bool has_angles = m.has("heading_deg") || m.has("pitch_deg");
   if (has_look && has_angles) m.fail_at(m.node("look_at_m"), "look_at_m", "give either look_at_m or heading_deg/pitch_deg, not both");
@@ -90,7 +85,7 @@ void read_flight(YamlMap m, FlightSettings& f) {
 }
 
 SunKeyframe read_sun_key(YamlMap& m, SunKeyframe k) {
-  k.zenith_deg = m.number("zenith_deg", k.zenith_deg, 0.0, 120.0);
+  k.zenith_deg = m.number("zenith_deg", k.zenith_deg, kMinSunZenith_deg, kMaxSunZenith_deg);
   k.azimuth_deg = m.number("azimuth_deg", k.azimuth_deg, -360.0, 720.0);
   return k;
 }
@@ -120,7 +115,7 @@ void read_sun(YamlMap m, SunSettings& s) {
 }
 
 void read_atmosphere(YamlMap m, AtmosphereParameters& a) {
-  a.turbidity = m.number("turbidity", a.turbidity, 1.0, 20.0);
+  a.turbidity = m.number("turbidity", a.turbidity, kMinTurbidity, kMaxTurbidity);
   a.angstrom_alpha = m.number("angstrom_alpha", a.angstrom_alpha, 0.0, 4.0);
   a.aerosol_scale_height_m = m.number("aerosol_scale_height_m", a.aerosol_scale_height_m, 100.0, 20000.0);
   a.aerosol_single_scattering_albedo = m.number("aerosol_single_scattering_albedo", a.aerosol_single_scattering_albedo, 0.0, 1.0);

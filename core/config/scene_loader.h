@@ -5,6 +5,7 @@
 // every key with its default.
 #include <string>
 
+#include "core/scene/limits.h"  // the ranges the loader checks (kMaxFramePixels, ...)
 #include "core/scene/scene.h"
 
 namespace skyrender {
@@ -15,8 +16,5 @@ Scene load_scene(const std::string& file);
 
 // The same from text; `file` names it in messages and is the base for relative paths.
 Scene parse_scene(const std::string& yaml_text, const std::string& file);
-
-// Largest frame the renderer accepts (pixels), so that a typo does not allocate 100 GB.
-inline constexpr long kMaxFramePixels = 8192L * 8192L;
 
 }  // namespace skyrender

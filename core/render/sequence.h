@@ -12,14 +12,18 @@
 
 namespace skyrender {
 
+// The command line's overrides of the scene; each is checked by render_sequence against the limits
+// of the scene key it replaces (core/scene/limits.h), before anything is built, and an error names
+// the option.
 struct SequenceOptions {
-  std::string out_dir;     // overrides output.dir when not empty
-  std::string model;       // overrides model.name when not empty
-  std::optional<std::pair<int, int>> frames;  // [first, last) frame indices
-  int shard_index = 0;     // render frames whose index mod shard_count == shard_index
+  std::optional<std::string> out_dir;   // --out: output.dir
+  std::optional<std::string> model;     // --model: model.name
+  std::optional<std::pair<int, int>> frames;  // --frames: [first, last) frame indices; first within the sequence
+  int shard_index = 0;     // --shard: render frames whose index mod shard_count == shard_index
   int shard_count = 1;
-  bool resume = false;     // skip frames whose files are complete
-  int width = 0, height = 0;  // override output size when > 0
+  bool resume = false;     // --resume: skip frames whose files are complete (none without files)
+  std::optional<int> width, height;     // --width, --height: output.width, output.height
+  std::optional<std::string> formats;   // --formats: "exr,png", "exr", "png" or "none" for output.formats
   bool progress = false;   // a progress line on stderr
 };
 
@@ -32,8 +36,9 @@ struct SequenceResult {
   std::uint64_t nonfinite_pixels = 0;
 };
 
-// Throws InputError (exit 2) for scenes the renderer cannot do (a camera below the terrain, a model
-// that refuses the conditions, a bad OCIO view), RunError (exit 3) for failures while running.
+// Throws InputError (exit 2) for overrides out of range, and for scenes the renderer cannot do (a
+// camera below the terrain, a model that refuses the conditions, a bad OCIO view), all before the
+// output folder is created; RunError (exit 3) for failures while running.
 // `stop` is polled between frames: when set, the current frame is finished, logs are flushed and
 // the result says interrupted.
 SequenceResult render_sequence(const Scene& scene, const SequenceOptions& options, const std::atomic<bool>* stop = nullptr);

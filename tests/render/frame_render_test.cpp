@@ -123,11 +123,12 @@ TEST(RenderSequence, BytesDoNotDependOnThreadsOrRun) {
 TEST(RenderSequence, RefusesACameraBelowTheTerrain) {
   Scene scene = parse_scene(kTinyScene, "tiny.yaml");
   scene.flight.keyframes[0].position_m.z = 1.0;  // the fBm's lowest point is 30 m
+  const fs::path dir = fresh_dir("below");
   SequenceOptions o;
-  o.out_dir = fresh_dir("below").string();
+  o.out_dir = dir.string();
   EXPECT_THROW(render_sequence(scene, o), InputError);
-  EXPECT_FALSE(fs::exists(fs::path(o.out_dir) / frame_file_name(0, "exr")));
-  fs::remove_all(o.out_dir);
+  EXPECT_FALSE(fs::exists(dir / frame_file_name(0, "exr")));
+  fs::remove_all(dir);
 }
 
 // Aerial perspective: the farther the terrain, the closer its colour to the sky's in the same
