@@ -2,10 +2,17 @@
 // (each names file:line:column and the key path).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <functional>
+#include <optional>
 #include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 #include "core/common/error.h"
 #include "core/config/scene_loader.h"
+#include "core/scene/limits.h"
 
 namespace skyrender {
 namespace {
@@ -128,6 +135,87 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"ExposureRange", kFlight + "colour:\n  exposure_ev100: 99\n", "colour.exposure_ev100: expected a number in [-10, 30]"},
         BadCase{"FovRange", kFlight + "camera:\n  vertical_fov_deg: 180\n", "camera.vertical_fov_deg: expected a number in [0.1, 179]"}),
     [](const ::testing::TestParamInfo<BadCase>& i) { return std::string(i.param.name); });
+
+// Issue 19: a command-line override and the scene key it replaces share one set of limits
+// (core/scene/limits.h). At each limit and one step beyond it, the scene key and the option
+// check must agree: both accept, or both refuse.
+std::string option_error(const std::function<void()>& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+std::string scene_with(const std::string& block) { return kFlight + block; }
+
+TEST(SceneLoader, OverridesAndSceneKeysShareTheirLimits) {
+  struct Limit {
+    std::string key_yaml;  // printf-style with %g for the value
+    std::string option;
+    double min, max, step;
+  };
+  const std::vector<Limit> limits = {
+      {"output: {width: %g}\n", "--width", kMinFrameSide_px, kMaxFrameSide_px, 1},
+      {"output: {height: %g}\n", "--height", kMinFrameSide_px, kMaxFrameSide_px, 1},
+      {"atmosphere: {turbidity: %g}\n", "--turbidity", kMinTurbidity, kMaxTurbidity, 0.5},
+      {"sun: {zenith_deg: %g}\n", "--sun-zenith-deg", kMinSunZenith_deg, kMaxSunZenith_deg, 0.5},
+      {"flight:\n  keyframes:\n    - {time_s: 0, position_m: [0, 0, %g]}\n", "--altitude-m", kMinAltitude_m, kMaxAltitude_m, 1},
+  };
+  for (const Limit& l : limits) {
+    for (const double v : {l.min, l.max, l.min - l.step, l.max + l.step}) {
+      char block[256];
+      std::snprintf(block, sizeof block, l.key_yaml.c_str(), v);
+      // The flight block replaces kFlight for the altitude case.
+      const std::string yaml = l.option == "--altitude-m" ? std::string(block) : scene_with(block);
+      const bool scene_ok = error_of(yaml) == "(no error)";
+      const std::string option_msg = option_error([&] { check_option_range(l.option, v, l.min, l.max); });
+      const bool option_ok = option_msg == "(no error)";
+      EXPECT_EQ(scene_ok, option_ok) << l.option << " " << v << ": scene: " << error_of(yaml) << "; option: " << option_msg;
+      EXPECT_EQ(option_ok, v >= l.min && v <= l.max) << l.option << " " << v;
+      if (!option_ok) EXPECT_EQ(option_msg.rfind(l.option + " ", 0), 0u) << "names the option: " << option_msg;
+    }
+  }
+  // The whole frame: the same check, and the same words, for the keys and the options.
+  EXPECT_EQ(frame_size_problem(8192, 8192), std::nullopt);
+  ASSERT_TRUE(frame_size_problem(8192, 8193).has_value());
+  EXPECT_NE(error_of(scene_with("output: {width: 8192, height: 8193}\n")).find(*frame_size_problem(8192, 8193)), std::string::npos);
+  EXPECT_EQ(error_of(scene_with("output: {width: 8192, height: 8192}\n")), "(no error)");
+}
+
+TEST(SceneLoader, FormatsOptionUsesTheSceneKeysFormatNames) {
+  for (const auto& [text, exr, png] : std::vector<std::tuple<std::string, bool, bool>>{
+           {"exr,png", true, true}, {"png,exr", true, true}, {"exr", true, false}, {"png", false, true}, {"none", false, false}}) {
+    const ImageFormats f = parse_formats_option(text);
+    EXPECT_EQ(f.exr, exr) << text;
+    EXPECT_EQ(f.png, png) << text;
+  }
+  for (const std::string bad : {"", "jpg", "exr,", ",png", "exr,exr", "none,exr", "EXR", "exr png"}) {
+    const std::string msg = option_error([&] { parse_formats_option(bad); });
+    EXPECT_EQ(msg.rfind("--formats " + bad + ": ", 0), 0u) << "'" << bad << "': " << msg;
+  }
+  // What the option refuses as an element, the scene key refuses too.
+  EXPECT_NE(error_of(scene_with("output: {formats: [jpg]}\n")).find("expected exr or png, found 'jpg'"), std::string::npos);
+  ImageFormats formats;
+  EXPECT_EQ(add_image_format("jpg", formats), std::optional<std::string>("expected exr or png, found 'jpg'"));
+  EXPECT_FALSE(formats.exr || formats.png);
+}
+
+TEST(SceneLoader, FrameRangeMustStartInsideTheSequence) {
+  EXPECT_EQ(frame_range_problem(0, 1, 1), std::nullopt);
+  EXPECT_EQ(frame_range_problem(2, 100, 3), std::nullopt);  // past the end: up to the last frame
+  ASSERT_TRUE(frame_range_problem(3, 4, 3).has_value());
+  EXPECT_NE(frame_range_problem(3, 4, 3)->find("3 frame(s)"), std::string::npos) << *frame_range_problem(3, 4, 3);
+  EXPECT_TRUE(frame_range_problem(2, 2, 3).has_value());
+  EXPECT_TRUE(frame_range_problem(-1, 2, 3).has_value());
+  EXPECT_EQ(parse_frames_option("5:9"), std::make_pair(5, 9));
+  EXPECT_EQ(parse_shard_option("1/3"), std::make_pair(1, 3));
+  for (const std::string bad : {"5:2", "3", "a:b", "1:2x", ":2", "-1:2"})
+    EXPECT_EQ(option_error([&] { parse_frames_option(bad); }).rfind("--frames " + bad + ": ", 0), 0u) << bad;
+  for (const std::string bad : {"3/3", "1/0", "x", "-1/2", "1/"})
+    EXPECT_EQ(option_error([&] { parse_shard_option(bad); }).rfind("--shard " + bad + ": ", 0), 0u) << bad;
+}
 
 TEST(SceneLoader, MissingFileIsAnInputError) {
   try {
