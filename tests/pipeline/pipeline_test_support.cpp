@@ -168,8 +168,11 @@ std::vector<std::string> files_below(const fs::path& dir) {
   std::vector<std::string> files;
   std::error_code ec;
   if (!fs::exists(dir, ec)) return files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files.push_back(fs::relative(e.path(), dir).string());
+  // A render may rename or remove its temporary files while we list: a file gone between the
+  // listing and the look at it is not an error, and the relative name needs no look at the disk
+  // (fs::relative canonicalises, and threw for a temporary file renamed meanwhile).
+  for (const auto& e : fs::recursive_directory_iterator(dir, ec))
+    if (e.is_regular_file(ec)) files.push_back(e.path().lexically_relative(dir).string());
   std::sort(files.begin(), files.end());
   return files;
 }
