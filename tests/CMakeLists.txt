@@ -4,9 +4,9 @@
 # spectral solver (CI runs them in the Release suite only).
 include(GoogleTest)
 
-# skyrender_add_gtest(NAME SOURCES a.cpp b.cpp LIBS sr_x sr_y [LABELS slow] [TIMEOUT s])
+# skyrender_add_gtest(NAME SOURCES a.cpp b.cpp LIBS sr_x sr_y [DEFINITIONS X=1] [LABELS slow] [TIMEOUT s])
 function(skyrender_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS;DEFINITIONS" ${ARGN})
   # The sanitizer build (scripts/test-sanitize.sh) runs neither the `slow` physics checks nor the
   # `heavy` ones (physics at full table resolution, whose code the lighter tests run under the
   # sanitizers too): it does not build them either, which keeps CI within its time on slow CPUs.
@@ -16,7 +16,7 @@ function(skyrender_add_gtest name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main skyrender_warnings)
   target_compile_definitions(${name} PRIVATE SKYRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                             SKYRENDER_BINARY="$<TARGET_FILE:skyrender>")
+                                             SKYRENDER_BINARY="$<TARGET_FILE:skyrender>" ${ARG_DEFINITIONS})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()

@@ -20,7 +20,7 @@ add_dependencies(sequence_tests skyrender)
 skyrender_add_gtest(bad_input_tests SOURCES bad_input_test.cpp LIBS sr_pipeline_test_support)
 add_dependencies(bad_input_tests skyrender)
 
-skyrender_add_gtest(hard_cases_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky)
-target_compile_definitions(hard_cases_tests PRIVATE SKYRENDER_HARD_CASES_SLOW=0)
-skyrender_add_gtest(hard_cases_slow_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky LABELS slow)
-target_compile_definitions(hard_cases_slow_tests PRIVATE SKYRENDER_HARD_CASES_SLOW=1)
+skyrender_add_gtest(hard_cases_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky
+                    DEFINITIONS SKYRENDER_HARD_CASES_SLOW=0)
+skyrender_add_gtest(hard_cases_slow_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky LABELS slow
+                    DEFINITIONS SKYRENDER_HARD_CASES_SLOW=1)
