@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
       const LutCell* previous = layer > 0 ? &cells[(layer - 1) * g.sun_zeniths_deg.size()] : nullptr;
       for (double sun_deg : g.sun_zeniths_deg) {
         const double t0 = cpu_s(CLOCK_THREAD_CPUTIME_ID);
-        const SkyMap map = simulate_sky_map(*model, {g.layer_altitudes_m[layer], sun_deg * kDegToRad, T}, config.directions,
+        const SkyMap map = simulate_sky_map(*model, {g.layer_altitudes_m[layer], sun_deg * kDegToRad}, config.directions,
                                             config.horizon_mapping);
         const double t1 = cpu_s(CLOCK_THREAD_CPUTIME_ID);
         cells.push_back(fit_sky_map(map, previous, "bench"));

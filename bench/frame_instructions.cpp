@@ -36,7 +36,6 @@ int main(int argc, char** argv) {
   auto model = sr::make_model(model_name, build);
   const sr::FlightPath flight(scene.flight, scene.sun);
   sr::FrameSetup setup = sr::make_frame_setup(flight.pose(0.0), scene.camera.vertical_fov_deg, flight.sun(0.0));
-  setup.conditions.turbidity = scene.atmosphere.turbidity;
   sr::FrameRenderer renderer(width, height, &terrain, tracer.get(), lighting, scene.terrain.shadows, sr::Rgb(0.1f));
   sr::FrameImage image;
   double checksum = 0;

@@ -54,7 +54,6 @@ SkyConditions frame_conditions() {
   SkyConditions c;
   c.observer_altitude_m = 1000.0;
   c.sun_zenith_rad = 40.0 * kPi / 180.0;
-  c.turbidity = 3.0;
   return c;
 }
 

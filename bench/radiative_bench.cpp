@@ -75,10 +75,10 @@ void BM_PrepareFrame(benchmark::State& state) {
   AtmosphereParameters p;
   ReferenceModel m(p, ReferenceModelSettings{});
   double sun = 40.0;
-  m.prepare({1000.0, sun * kDegToRad, 3.0});
+  m.prepare({1000.0, sun * kDegToRad});
   for (auto _ : state) {
     sun += 0.01;
-    m.prepare({1000.0, sun * kDegToRad, 3.0});
+    m.prepare({1000.0, sun * kDegToRad});
   }
 }
 BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond);
@@ -86,7 +86,7 @@ BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond);
 // Per-pixel reads after prepare(): sky radiance and a segment, single thread.
 void BM_PixelSkyRadiance(benchmark::State& state) {
   static ReferenceModel m(AtmosphereParameters{}, ReferenceModelSettings{});
-  m.prepare({1000.0, 40 * kDegToRad, 3.0});
+  m.prepare({1000.0, 40 * kDegToRad});
   int i = 0;
   for (auto _ : state) {
     const double th = (i % 1000) * 0.00314, ph = (i / 1000 % 100) * 0.0628;
@@ -98,7 +98,7 @@ BENCHMARK(BM_PixelSkyRadiance)->Unit(benchmark::kNanosecond);
 
 void BM_PixelSegment(benchmark::State& state) {
   static ReferenceModel m(AtmosphereParameters{}, ReferenceModelSettings{});
-  m.prepare({1000.0, 40 * kDegToRad, 3.0});
+  m.prepare({1000.0, 40 * kDegToRad});
   int i = 0;
   for (auto _ : state) {
     const double th = 1.5 + (i % 1000) * 0.0005, ph = (i / 1000 % 100) * 0.0628;

@@ -54,7 +54,6 @@ struct Fixture {
     lighting = std::make_unique<sr::Lighting>(sr::make_reference_lighting(scene.atmosphere, sr::default_cache_dir()));
     const sr::FlightPath flight(scene.flight, scene.sun);
     setup = sr::make_frame_setup(flight.pose(0.0), scene.camera.vertical_fov_deg, flight.sun(0.0));
-    setup.conditions.turbidity = scene.atmosphere.turbidity;
     const sr::PinholeCamera cam(setup.pose, setup.vertical_fov_deg, kWidth, kHeight);
     const glm::dvec3 o = setup.pose.position_world;
     for (int by = 0; by < kHeight; by += 4)

@@ -52,7 +52,7 @@ void BM_sky_map_rebuild(benchmark::State& state) {
   double sun = 40.0;
   for (auto _ : state) {
     sun = sun > 80.0 ? 40.0 : sun + 0.01;
-    benchmark::DoNotOptimize(m.prepare({9000.0, sun * kDegToRad, 3.5}));
+    benchmark::DoNotOptimize(m.prepare({9000.0, sun * kDegToRad}));
   }
 }
 BENCHMARK(BM_sky_map_rebuild)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
@@ -65,7 +65,7 @@ std::unique_ptr<AtmosphereModel> per_pixel_model(int which) {
 
 void BM_sky_radiance(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad});
   const auto dirs = directions();
   for (auto _ : state)
     for (const glm::dvec3& d : dirs) benchmark::DoNotOptimize(m->sky_radiance(d));
@@ -75,7 +75,7 @@ BENCHMARK(BM_sky_radiance)->Arg(0)->Arg(1);
 
 void BM_segment(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad});
   const auto dirs = directions();
   std::vector<double> len;
   for (int i = 0; i < kCalls; ++i) len.push_back(100.0 * std::pow(1000.0, (i % 64) / 63.0));
@@ -99,7 +99,7 @@ std::vector<ViewBatch> batches() {
 
 void BM_sky_radiance_batch(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad});
   const auto views = batches();
   RgbBatch out;
   for (auto _ : state)
@@ -113,7 +113,7 @@ BENCHMARK(BM_sky_radiance_batch)->Arg(0)->Arg(1);
 
 void BM_segment_batch(benchmark::State& state) {
   auto m = per_pixel_model(static_cast<int>(state.range(0)));
-  m->prepare({1000.0, 40.0 * kDegToRad, 3.0});
+  m->prepare({1000.0, 40.0 * kDegToRad});
   const auto views = batches();
   RgbBatch t, l;
   for (auto _ : state)
@@ -136,7 +136,7 @@ void BM_bake_one_cell(benchmark::State& state) {
   double sun = 30.0;
   for (auto _ : state) {
     sun = sun > 80.0 ? 30.0 : sun + 1.0;
-    const SkyMap map = simulate_sky_map(*source, {6000.0, sun * kDegToRad, 3.0}, DirectionSet::kThesis271,
+    const SkyMap map = simulate_sky_map(*source, {6000.0, sun * kDegToRad}, DirectionSet::kThesis271,
                                         HorizonMapping::kRemappedZenith);
     benchmark::DoNotOptimize(fit_sky_map(map, nullptr, "bench"));
   }

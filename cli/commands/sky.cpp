@@ -77,7 +77,6 @@ int run_sky(const SkyCommandOptions& o) {
     SkyConditions c;
     c.observer_altitude_m = o.altitude_m;
     c.sun_zenith_rad = o.sun_zenith_deg * kDegToRad;
-    c.turbidity = o.turbidity;
     if (const auto why = model->refuse(c)) throw InputError("model '" + o.model + "' cannot answer this case: " + *why);
     model->prepare(c);
 

@@ -41,7 +41,7 @@ std::string cell_name(double altitude_m, double turbidity, double sun_zenith_deg
 SkySource make_sky_source(const BakeConfig& config) {
   if (config.source == SkySourceKind::kSynthetic) {
     const double noise = config.synthetic_noise;
-    return {"synthetic-perez", "1 noise=" + format_number(noise, 10), [noise](double) { return make_synthetic_sky_model(noise); }};
+    return {"synthetic-perez", "1 noise=" + format_number(noise, 10), [noise](double turbidity) { return make_synthetic_sky_model(turbidity, noise); }};
   }
   const AtmosphereParameters atmosphere = config.atmosphere;
   return {"reference", reference_sky_source_version(),
@@ -155,7 +155,7 @@ ThesisLut bake_lut(const BakeConfig& config, const SkySource& source, int thread
     std::vector<SkyMap> maps(layers * suns);
     for (std::size_t layer = 0; layer < layers; ++layer)
       for (std::size_t s = 0; s < suns; ++s)
-        maps[layer * suns + s] = simulate_sky_map(*model, {g.layer_altitudes_m[layer], g.sun_zeniths_deg[s] * kDeg, g.turbidities[t]},
+        maps[layer * suns + s] = simulate_sky_map(*model, {g.layer_altitudes_m[layer], g.sun_zeniths_deg[s] * kDeg},
                                                   config.directions, config.horizon_mapping);
     model.reset();  // the solver's tables are no longer needed
     auto fit_cell = [&](std::size_t layer, std::size_t s, const LutCell* previous) {

@@ -9,8 +9,8 @@
 
 namespace skyrender {
 
-SyntheticSkyTruth synthetic_sky_truth(const SkyConditions& c) {
-  const double T = 2.0 + (std::clamp(c.turbidity, 1.0, 12.0) - 1.5) * 8.0 / 8.5;
+SyntheticSkyTruth synthetic_sky_truth(double turbidity, const SkyConditions& c) {
+  const double T = 2.0 + (std::clamp(turbidity, 1.0, 12.0) - 1.5) * 8.0 / 8.5;
   const double h_km = std::clamp(c.observer_altitude_m, 0.0, 40e3) / 1000.0;
   const double ts = std::clamp(c.sun_zenith_rad, 0.0, 96.0 * kPi / 180.0);
   const double thin = 1.0 - std::exp(-h_km / 8.0);  // 0 at the ground, -> 1 high up
@@ -37,13 +37,13 @@ namespace {
 
 class SyntheticSkyModel final : public AtmosphereModel {
  public:
-  explicit SyntheticSkyModel(double noise) : noise_(noise) {}
+  SyntheticSkyModel(double turbidity, double noise) : turbidity_(turbidity), noise_(noise) {}
   std::string_view name() const override { return "synthetic-perez"; }
   std::string valid_range() const override { return "any (a test sky)"; }
   bool prepare(const SkyConditions& c) override {
     if (prepared_ && c == conditions_) return false;
     conditions_ = c;
-    truth_ = synthetic_sky_truth(c);
+    truth_ = synthetic_sky_truth(turbidity_, c);
     dip_ = horizon_dip_rad(c.observer_altitude_m);
     prepared_ = true;
     ++rebuild_count_;
@@ -62,7 +62,7 @@ class SyntheticSkyModel final : public AtmosphereModel {
             perez_value(truth_.perez[2], truth_.zenith.y, c, gamma, 1.0, ts)};
     if (noise_ > 0.0) {
       Fnv1a64 h;
-      h.f64(v.x).f64(v.y).f64(v.z).f64(conditions_.observer_altitude_m).f64(ts).f64(conditions_.turbidity);
+      h.f64(v.x).f64(v.y).f64(v.z).f64(conditions_.observer_altitude_m).f64(ts).f64(turbidity_);
       std::uint64_t s = h.value();
       auto uniform = [&s] {  // splitmix64 -> [-1, 1)
         s += 0x9e3779b97f4a7c15ULL;
@@ -80,6 +80,7 @@ class SyntheticSkyModel final : public AtmosphereModel {
   }
 
  private:
+  double turbidity_;
   double noise_;
   bool prepared_ = false;
   SkyConditions conditions_;
@@ -89,6 +90,8 @@ class SyntheticSkyModel final : public AtmosphereModel {
 
 }  // namespace
 
-std::unique_ptr<AtmosphereModel> make_synthetic_sky_model(double noise) { return std::make_unique<SyntheticSkyModel>(noise); }
+std::unique_ptr<AtmosphereModel> make_synthetic_sky_model(double turbidity, double noise) {
+  return std::make_unique<SyntheticSkyModel>(turbidity, noise);
+}
 
 }  // namespace skyrender

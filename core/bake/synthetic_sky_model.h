@@ -23,9 +23,11 @@ struct SyntheticSkyTruth {
   Yxy zenith;                              // Y in cd m^-2
 };
 
-// The exact sky of the synthetic source for these conditions (sun zenith clamped to 0..96 deg).
-SyntheticSkyTruth synthetic_sky_truth(const SkyConditions& conditions);
+// The exact sky of the synthetic source at turbidity T for these conditions (sun zenith clamped to
+// 0..96 deg).
+SyntheticSkyTruth synthetic_sky_truth(double turbidity, const SkyConditions& conditions);
 
-std::unique_ptr<AtmosphereModel> make_synthetic_sky_model(double noise = 0.0);
+// The synthetic sky of one turbidity (as a bake builds one source per turbidity).
+std::unique_ptr<AtmosphereModel> make_synthetic_sky_model(double turbidity, double noise = 0.0);
 
 }  // namespace skyrender

@@ -114,10 +114,8 @@ class ModelSet {
 
 FrameSetup scene_setup(const BenchSuite& suite, const BenchScene& sc) {
   const glm::dvec3 position = earth::map_to_world(sc.x_m, sc.y_m, sc.altitude_m);
-  FrameSetup setup = make_frame_setup(from_angles(position, sc.heading_deg, sc.pitch_deg, 0.0), suite.vertical_fov_deg,
-                                      SunDirection{sc.sun_zenith_deg, sc.sun_azimuth_deg});
-  setup.conditions.turbidity = sc.turbidity;
-  return setup;
+  return make_frame_setup(from_angles(position, sc.heading_deg, sc.pitch_deg, 0.0), suite.vertical_fov_deg,
+                          SunDirection{sc.sun_zenith_deg, sc.sun_azimuth_deg});
 }
 
 struct ModelRun {  // one model on one scene

@@ -10,8 +10,8 @@ namespace skyrender {
 // The pose, the field of view and the sun's world direction, with the observer's altitude
 // (earth::altitude_m of the camera position) and the sun's zenith angle at the observer (the
 // angle between the local up and the sun, not the sun's zenith at the terrain centre: on a curved
-// Earth the two differ by the arc between them). `conditions.turbidity` is left at its default:
-// the caller sets it from its atmosphere.
+// Earth the two differ by the arc between them). The atmosphere (turbidity
+// included) is not a per-frame condition: the model was built for it.
 FrameSetup make_frame_setup(const CameraPose& pose, double vertical_fov_deg, const SunDirection& sun);
 
 }  // namespace skyrender

@@ -152,7 +152,6 @@ std::unique_ptr<AtmosphereModel> build_model_and_check_refusals(const Scene& sce
     const double time_s = scene.frame_time_s(f);
     const SunDirection sun = flight.sun(time_s);
     FramePlan plan{f, time_s, make_frame_setup(flight.pose(time_s), scene.camera.vertical_fov_deg, sun), sun};
-    plan.setup.conditions.turbidity = scene.atmosphere.turbidity;
     if (const auto why = model->refuse(plan.setup.conditions))
       throw InputError(scene.source_file + ": model '" + scene.model.name + "' cannot render frame " + std::to_string(f) + ": " + *why);
     plans.push_back(plan);
@@ -245,7 +244,7 @@ Metadata frame_metadata(const SequenceWorld& w, const FramePlan& plan) {
       {"skyrender:sun_zenith_deg", static_cast<float>(plan.sun.zenith_deg)},
       {"skyrender:sun_azimuth_deg", static_cast<float>(plan.sun.azimuth_deg)},
       {"skyrender:sun_zenith_at_observer_deg", static_cast<float>(plan.setup.conditions.sun_zenith_rad * kRadToDeg)},
-      {"skyrender:turbidity", static_cast<float>(plan.setup.conditions.turbidity)},
+      {"skyrender:turbidity", static_cast<float>(scene.atmosphere.turbidity)},
       {"skyrender:observer_altitude_m", static_cast<float>(plan.setup.conditions.observer_altitude_m)},
       {"skyrender:camera_position_world_m", std::vector<float>{static_cast<float>(pose.position_world.x), static_cast<float>(pose.position_world.y),
                                                                 static_cast<float>(pose.position_world.z)}},

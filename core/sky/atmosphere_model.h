@@ -37,11 +37,11 @@
 
 namespace skyrender {
 
-// What changes from frame to frame.
+// What changes from frame to frame: the observer and the sun. The atmosphere itself (its aerosol
+// amount included) is fixed when a model is built (AtmosphereParameters, one home for it).
 struct SkyConditions {
   double observer_altitude_m = 0.0;  // above the ground sphere
   double sun_zenith_rad = 0.0;       // at the observer; may exceed pi/2 (twilight)
-  double turbidity = 3.0;
   bool operator==(const SkyConditions&) const = default;
 };
 

@@ -38,8 +38,8 @@ TEST(Bake, EveryCellRecoversTheSyntheticSky) {
         // Exact Perez skies through float RGB: the fit error is float rounding.
         EXPECT_LT(cell.fit.max_rel_Y, 1e-5) << l << " " << t << " " << s;
         EXPECT_LT(cell.fit.max_abs_dx, 1e-5);
-        const SyntheticSkyTruth truth = synthetic_sky_truth(
-            {g.layer_altitudes_m[l], g.sun_zeniths_deg[s] * kPi / 180.0, g.turbidities[t]});
+        const SyntheticSkyTruth truth =
+            synthetic_sky_truth(g.turbidities[t], {g.layer_altitudes_m[l], g.sun_zeniths_deg[s] * kPi / 180.0});
         EXPECT_NEAR(cell.zenith_Y_cd_m2 / truth.zenith.Y, 1.0, 1e-6);
         EXPECT_NEAR(cell.zenith_x, truth.zenith.x, 1e-6);
       }

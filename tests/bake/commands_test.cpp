@@ -97,7 +97,7 @@ TEST(BakeLutFileIfMissing, BakesAMissingLutThatTheModelThenLoads) {
   auto model = make_thesis_model(AtmosphereParameters{}, s);
   EXPECT_TRUE(fs::exists(s.lut_path));
   EXPECT_EQ(model->name(), "thesis");
-  EXPECT_TRUE(model->prepare({1000.0, 0.7, 3.0}));
+  EXPECT_TRUE(model->prepare({1000.0, 0.7}));
   EXPECT_TRUE(is_finite(model->sky_radiance({0.0, 0.0, 1.0})));
 }
 

@@ -136,11 +136,11 @@ TEST(HorizonMapping, PutsTheGeometricHorizonAtZero) {
 }
 
 TEST(FitSkyMap, RecoversTheSyntheticSkyAndReportsItsError) {
-  auto model = make_synthetic_sky_model(0.0);
-  const SkyConditions cond{12e3, 60 * kDeg, 4.0};
+  auto model = make_synthetic_sky_model(4.0, 0.0);
+  const SkyConditions cond{12e3, 60 * kDeg};
   const SkyMap map = simulate_sky_map(*model, cond, DirectionSet::kDense, HorizonMapping::kRemappedZenith);
   const LutCell cell = fit_sky_map(map, nullptr, "test");
-  const SyntheticSkyTruth truth = synthetic_sky_truth(cond);
+  const SyntheticSkyTruth truth = synthetic_sky_truth(4.0, cond);
   EXPECT_NEAR(cell.zenith_Y_cd_m2, truth.zenith.Y, 1e-5 * truth.zenith.Y);
   EXPECT_NEAR(cell.perez[kChannelY].A, truth.perez[0].A, 1e-3);
   EXPECT_NEAR(cell.perez[kChannelY].D, truth.perez[0].D, 1e-3);
@@ -151,24 +151,24 @@ TEST(FitSkyMap, RecoversTheSyntheticSkyAndReportsItsError) {
 }
 
 TEST(FitSkyMap, NoisyMapReportsAnRmsErrorNearTheNoise) {
-  auto model = make_synthetic_sky_model(0.01);
+  auto model = make_synthetic_sky_model(3.0, 0.01);
   const SkyMap map =
-      simulate_sky_map(*model, {0.0, 30 * kDeg, 3.0}, DirectionSet::kThesis271, HorizonMapping::kRemappedZenith);
+      simulate_sky_map(*model, {0.0, 30 * kDeg}, DirectionSet::kThesis271, HorizonMapping::kRemappedZenith);
   const LutCell cell = fit_sky_map(map, nullptr, "test");
   // Uniform noise in [-1 %, 1 %] has an RMS of 1/sqrt(3) %. The fit takes V_zenith from the
   // (noisy) zenith sample, which scales the whole fitted sky by that sample's error e_z; the fit's
   // other five coefficients absorb part of that scale. So the RMS lies between the noise floor
   // (0.577 % sqrt(1 - 5/271), less 10 % for the draw) and sqrt(0.577 %^2 + e_z^2) (plus 10 %).
   const double noise_rms = 0.01 / std::sqrt(3.0);
-  const double e_z = cell.zenith_Y_cd_m2 / synthetic_sky_truth({0.0, 30 * kDeg, 3.0}).zenith.Y - 1.0;
+  const double e_z = cell.zenith_Y_cd_m2 / synthetic_sky_truth(3.0, {0.0, 30 * kDeg}).zenith.Y - 1.0;
   EXPECT_GT(cell.fit.rms_rel_Y, 0.9 * noise_rms * std::sqrt(1.0 - 5.0 / 271.0));
   EXPECT_LT(cell.fit.rms_rel_Y, 1.1 * std::sqrt(noise_rms * noise_rms + e_z * e_z));
   EXPECT_LT(cell.fit.max_rel_Y, 0.03);
 }
 
 TEST(FitSkyMap, ANonConvergingFitIsAnErrorNamingTheCell) {
-  auto model = make_synthetic_sky_model(0.0);
-  SkyMap map = simulate_sky_map(*model, {0.0, 30 * kDeg, 3.0}, DirectionSet::kThesis271, HorizonMapping::kRemappedZenith);
+  auto model = make_synthetic_sky_model(3.0, 0.0);
+  SkyMap map = simulate_sky_map(*model, {0.0, 30 * kDeg}, DirectionSet::kThesis271, HorizonMapping::kRemappedZenith);
   for (PerezSample& s : map.x) s.value = std::nan("");  // a broken simulation
   try {
     fit_sky_map(map, nullptr, cell_name(6000, 3, 45));

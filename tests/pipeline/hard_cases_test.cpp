@@ -65,15 +65,16 @@ class HardCases : public testing::TestWithParam<std::string> {};
 TEST_P(HardCases, FiniteNonNegativeOrRefused) {
   ModelBuildOptions build;
   build.cache_dir = shared_cache_dir();
-  std::unique_ptr<AtmosphereModel> model = make_model(GetParam(), build);
-  EXPECT_FALSE(model->valid_range().empty());
+  EXPECT_FALSE(make_model(GetParam(), build)->valid_range().empty());
   int answered = 0;
   std::map<std::string, int> refusals;
-  for (const double t : kTurbidities)
+  for (const double t : kTurbidities) {
+    // The turbidity is the atmosphere's: one model per turbidity, as the renderer builds it.
+    build.atmosphere.turbidity = t;
+    const std::unique_ptr<AtmosphereModel> model = make_model(GetParam(), build);
     for (const double h : kAltitudesM)
       for (const double sz : kSunZenithsDeg) {
         SkyConditions c;
-        c.turbidity = t;
         c.observer_altitude_m = h;
         c.sun_zenith_rad = sz * kDeg;
         const std::string where = GetParam() + " T=" + std::to_string(t) + " h=" + std::to_string(h) + " m, sun zenith " + std::to_string(sz);
@@ -107,6 +108,7 @@ TEST_P(HardCases, FiniteNonNegativeOrRefused) {
           }
         }
       }
+  }
   // What the model refused, for the record (the grid has 108 conditions).
   std::string summary;
   for (const auto& [why, n] : refusals) summary += "\n  " + std::to_string(n) + " x " + why;

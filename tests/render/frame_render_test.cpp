@@ -152,7 +152,6 @@ TEST(FrameRenderer, FartherTerrainIsCloserToTheSkyColour) {
   setup.sun_world = SunDirection{60.0, 200.0}.world();
   setup.conditions.observer_altitude_m = 3500;
   setup.conditions.sun_zenith_rad = 60.0 * 3.14159265358979 / 180.0;
-  setup.conditions.turbidity = 3;
   FrameImage image;
   renderer.render(setup, *model, image);
   const PinholeCamera cam(setup.pose, 50, 96, 54);

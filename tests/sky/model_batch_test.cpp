@@ -58,11 +58,11 @@ std::vector<Case> cases() {
 
 std::unique_ptr<AtmosphereModel> prepared(const Case& c, bool& refused) {
   ModelBuildOptions options;
+  options.atmosphere.turbidity = c.turbidity;
   auto model = make_model(c.model, options);
   SkyConditions s;
   s.observer_altitude_m = c.altitude_m;
   s.sun_zenith_rad = c.sun_zenith_deg * kDeg;
-  s.turbidity = c.turbidity;
   refused = model->refuse(s).has_value();
   if (!refused) model->prepare(s);
   return model;

@@ -25,7 +25,7 @@ TEST(NoneModel, PrepareRebuildsOnlyWhenConditionsChange) {
   SkyConditions c;
   EXPECT_TRUE(model->prepare(c));
   EXPECT_FALSE(model->prepare(c));
-  c.turbidity = 5.0;
+  c.sun_zenith_rad = 0.5;
   EXPECT_TRUE(model->prepare(c));
   EXPECT_EQ(model->rebuild_count(), 2u);
 }

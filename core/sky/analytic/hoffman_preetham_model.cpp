@@ -63,7 +63,7 @@ class HoffmanPreethamModel final : public AtmosphereModel {
   }
 
   std::optional<std::string> refuse(const SkyConditions& c) const override {
-    if (!std::isfinite(c.turbidity) || c.turbidity < 1.0)
+    if (!std::isfinite(params_.turbidity) || params_.turbidity < 1.0)
       return "hoffman-preetham: turbidity must be >= 1 (Preetham's haze concentration c = (0.6544 T - 0.6510) 1e-16 is negative below T = 0.995)";
     if (!std::isfinite(c.sun_zenith_rad)) return "hoffman-preetham: sun zenith is not finite";
     if (!std::isfinite(c.observer_altitude_m) || c.observer_altitude_m < 0.0)
@@ -77,7 +77,7 @@ class HoffmanPreethamModel final : public AtmosphereModel {
     conditions_ = c;
     ++rebuild_count_;
 
-    const double T = std::max(1.0, c.turbidity);
+    const double T = std::max(1.0, params_.turbidity);
     const ChannelValues& e0 = extraterrestrial_irradiance_at_rgb_W_m2_nm();
     const ChannelValues& k = rgb_per_spectral_unit();
     for (std::size_t i = 0; i < kRgbChannels; ++i) {

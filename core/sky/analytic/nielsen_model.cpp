@@ -70,7 +70,7 @@ class NielsenModel final : public AtmosphereModel {
   }
 
   std::optional<std::string> refuse(const SkyConditions& c) const override {
-    if (!std::isfinite(c.turbidity) || c.turbidity < 1.0)
+    if (!std::isfinite(params_.turbidity) || params_.turbidity < 1.0)
       return "nielsen: turbidity must be >= 1 (Preetham's haze concentration is negative below T = 0.995)";
     if (!std::isfinite(c.sun_zenith_rad)) return "nielsen: sun zenith is not finite";
     if (!std::isfinite(c.observer_altitude_m) || c.observer_altitude_m < 0.0 ||
@@ -85,7 +85,7 @@ class NielsenModel final : public AtmosphereModel {
     conditions_ = c;
     ++rebuild_count_;
 
-    const double T = std::max(1.0, c.turbidity);
+    const double T = std::max(1.0, params_.turbidity);
     const double R = params_.ground_radius_m, Rt = params_.top_radius_m;
     r0_m_ = std::clamp(R + c.observer_altitude_m, R, Rt);
     mu_horizon_ = -std::sqrt(std::max(0.0, 1.0 - (R / r0_m_) * (R / r0_m_)));

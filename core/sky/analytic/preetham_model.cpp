@@ -74,7 +74,7 @@ class PreethamModel final : public AtmosphereModel {
   }
 
   std::optional<std::string> refuse(const SkyConditions& c) const override {
-    const double T = c.turbidity, ts = c.sun_zenith_rad;
+    const double T = params_.turbidity, ts = c.sun_zenith_rad;
     if (!std::isfinite(T) || !std::isfinite(ts) || !std::isfinite(c.observer_altitude_m))
       return "preetham: non-finite conditions";
     if (c.observer_altitude_m < 0.0) return "preetham: observer altitude must be >= 0 m";
@@ -98,7 +98,7 @@ class PreethamModel final : public AtmosphereModel {
     ++rebuild_count_;
     // Guard against being prepared with refused conditions: clamp into the formulas' domain so
     // that nothing non-finite can come out (the renderer refuses them before).
-    const double T = std::clamp(c.turbidity, 1.85, 11.2);
+    const double T = std::clamp(params_.turbidity, 1.85, 11.2);
     const double ts = std::clamp(c.sun_zenith_rad, 0.0, 0.5 * kPi);
     perez_ = preetham_perez_coefficients(T);
     zenith_Y_cd_m2_ = std::max(0.0, 1000.0 * preetham_zenith_luminance_kcd_m2(T, ts));

@@ -72,8 +72,8 @@ std::optional<std::string> ThesisModel::refuse(const SkyConditions& c) const {
   const double sun_deg = c.sun_zenith_rad / kDeg;
   if (!(c.observer_altitude_m >= g.layer_altitudes_m.front() && c.observer_altitude_m <= g.layer_altitudes_m.back()))
     return "thesis: observer altitude " + format_number(c.observer_altitude_m) + " m is outside the LUT's layers (" + valid_range() + ")";
-  if (!(c.turbidity >= g.turbidities.front() && c.turbidity <= g.turbidities.back()))
-    return "thesis: turbidity " + format_number(c.turbidity) + " is outside the LUT (" + valid_range() + ")";
+  if (!(atmosphere_.turbidity >= g.turbidities.front() && atmosphere_.turbidity <= g.turbidities.back()))
+    return "thesis: turbidity " + format_number(atmosphere_.turbidity) + " is outside the LUT (" + valid_range() + ")";
   if (!(sun_deg >= g.sun_zeniths_deg.front() && sun_deg <= g.sun_zeniths_deg.back()))
     return "thesis: sun zenith " + format_number(sun_deg) + " deg is outside the LUT (" + valid_range() + ")";
   return std::nullopt;
@@ -81,7 +81,7 @@ std::optional<std::string> ThesisModel::refuse(const SkyConditions& c) const {
 
 ThesisModel::LayerSky ThesisModel::layer_sky(std::size_t layer) const {
   const LutGrid& g = lut_.grid;
-  const Bracket bt = bracket(g.turbidities, conditions_.turbidity);
+  const Bracket bt = bracket(g.turbidities, atmosphere_.turbidity);
   const double sun_deg = std::clamp(conditions_.sun_zenith_rad / kDeg, g.sun_zeniths_deg.front(), g.sun_zeniths_deg.back());
   const Bracket bs = bracket(g.sun_zeniths_deg, sun_deg);
   LayerSky out;
@@ -187,7 +187,7 @@ bool ThesisModel::prepare(const SkyConditions& c) {
   }
 
   // Segment: the constant parts of the Musgrave optical depth.
-  aerosol_ = aerosol_extinction(atmosphere_, c.turbidity);
+  aerosol_ = aerosol_extinction(atmosphere_, atmosphere_.turbidity);
   ground_density_ = {std::exp(-std::max(0.0, c.observer_altitude_m) / rayleigh_.scale_height_m),
                      std::exp(-std::max(0.0, c.observer_altitude_m) / aerosol_.scale_height_m)};
   inv_h_ = {1.0 / rayleigh_.scale_height_m, 1.0 / aerosol_.scale_height_m};

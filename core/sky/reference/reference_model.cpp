@@ -39,29 +39,21 @@ std::optional<std::string> ReferenceModel::refuse(const SkyConditions& c) const 
     why << "reference: observer altitude " << c.observer_altitude_m << " m is outside 0-60000 m";
   else if (!(c.sun_zenith_rad >= 0.0 && c.sun_zenith_rad * 180.0 / kPi <= kMaxSunZenith_deg))
     why << "reference: sun zenith " << c.sun_zenith_rad * 180.0 / kPi << " deg is outside 0-96 deg";
-  else if (!(c.turbidity >= 1.0))
-    why << "reference: turbidity " << c.turbidity << " is below 1";
   if (why.str().empty()) return std::nullopt;
   return why.str();
-}
-
-const ReferenceSolver& ReferenceModel::solver_for(double turbidity) {
-  auto it = solvers_.find(turbidity);
-  if (it == solvers_.end()) {
-    SolverSettings s;
-    s.cache_dir = settings_.cache_dir;
-    s.scattering_orders = settings_.scattering_orders;
-    s.resolution_scale = settings_.resolution_scale;
-    it = solvers_.emplace(turbidity, std::make_unique<ReferenceSolver>(base_.with_turbidity(turbidity), s)).first;
-  }
-  return *it->second;
 }
 
 bool ReferenceModel::prepare(const SkyConditions& c) {
   if (last_ && *last_ == c) return false;
   if (auto why = refuse(c)) throw InputError(*why);
-  current_ = &solver_for(c.turbidity);
-  view_ = std::make_unique<ViewTable>(*current_, c.observer_altitude_m, c.sun_zenith_rad, settings_.view_table);
+  if (!solver_) {
+    SolverSettings s;
+    s.cache_dir = settings_.cache_dir;
+    s.scattering_orders = settings_.scattering_orders;
+    s.resolution_scale = settings_.resolution_scale;
+    solver_ = std::make_unique<ReferenceSolver>(base_, s);
+  }
+  view_ = std::make_unique<ViewTable>(*solver_, c.observer_altitude_m, c.sun_zenith_rad, settings_.view_table);
   r_m_ = base_.ground_radius_m() + c.observer_altitude_m;
   mu_s_ = std::cos(c.sun_zenith_rad);
   last_ = c;
@@ -84,13 +76,13 @@ SegmentLight ReferenceModel::segment(const glm::dvec3& view, double length_m) co
 std::optional<Spectrum> ReferenceModel::sky_spectrum(const glm::dvec3& view) const {
   double mu, nu;
   geometry(view, mu, nu);
-  return current_->sky_radiance(r_m_, mu, mu_s_, nu);
+  return solver_->sky_radiance(r_m_, mu, mu_s_, nu);
 }
 
 std::optional<SegmentSpectrum> ReferenceModel::segment_spectrum(const glm::dvec3& view, double length_m) const {
   double mu, nu;
   geometry(view, mu, nu);
-  return current_->segment(r_m_, mu, mu_s_, nu, length_m);
+  return solver_->segment(r_m_, mu, mu_s_, nu, length_m);
 }
 
 std::unique_ptr<AtmosphereModel> make_reference_model(const AtmosphereParameters& parameters,

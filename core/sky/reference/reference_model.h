@@ -7,7 +7,6 @@
 //   * sky_radiance() / segment() read the view table (Rgb = spectrum_to_rgb of the spectra);
 //   * sky_spectrum() / segment_spectrum() answer exactly (one ray march each, ~10 us).
 #include <filesystem>
-#include <map>
 #include <memory>
 
 #include "core/sky/atmosphere_model.h"
@@ -43,17 +42,15 @@ class ReferenceModel : public AtmosphereModel {
   std::optional<Spectrum> sky_spectrum(const glm::dvec3& view_sun_frame) const override;
   std::optional<SegmentSpectrum> segment_spectrum(const glm::dvec3& view_sun_frame, double length_m) const override;
 
-  // The solver of the current conditions' turbidity (valid after prepare()): sky and sun
-  // irradiance for the renderer's lighting, spectral answers for any geometry.
-  const ReferenceSolver& solver() const { return *current_; }
-  // The solver of any turbidity (built or loaded on first use, then kept).
-  const ReferenceSolver& solver_for(double turbidity);
+  // The solver of the model's atmosphere (built or loaded from the disk cache at the first
+  // prepare(), then kept): sky and sun irradiance for the renderer's lighting, spectral answers
+  // for any geometry. Valid after prepare().
+  const ReferenceSolver& solver() const { return *solver_; }
 
  private:
   Atmosphere base_;
   ReferenceModelSettings settings_;
-  std::map<double, std::unique_ptr<ReferenceSolver>> solvers_;
-  const ReferenceSolver* current_ = nullptr;
+  std::unique_ptr<ReferenceSolver> solver_;
   std::unique_ptr<ViewTable> view_;
   std::optional<SkyConditions> last_;
   double r_m_ = 0.0, mu_s_ = 1.0;

@@ -14,6 +14,7 @@
 namespace skyrender {
 namespace {
 
+using model_test::at_turbidity;
 using model_test::conditions;
 using model_test::finite_non_negative;
 using model_test::view_dir;
@@ -46,7 +47,8 @@ TEST(HoffmanPreetham, SegmentMatchesHandComputedFormulas) {
   auto model = make_hoffman_preetham_model(AtmosphereParameters{});
   for (double T : {2.0, 3.0, 8.0}) {
     const double theta_s = 50.0 * model_test::kDeg;
-    model->prepare(conditions(0.0, 50.0, T));
+    model = make_hoffman_preetham_model(at_turbidity(T));
+    model->prepare(conditions(0.0, 50.0));
     for (const glm::dvec3 v : {view_dir(90, 0), view_dir(60, 120), view_dir(50, 0)}) {
       const double cos_t = v.x * std::sin(theta_s) + v.z * std::cos(theta_s);
       for (double s : {100.0, 5e3, 40e3}) {
@@ -61,7 +63,7 @@ TEST(HoffmanPreetham, SegmentMatchesHandComputedFormulas) {
 
 TEST(HoffmanPreetham, ZeroLengthIsTransparentAndDark) {
   auto model = make_hoffman_preetham_model(AtmosphereParameters{});
-  model->prepare(conditions(1000.0, 30.0, 3.0));
+  model->prepare(conditions(1000.0, 30.0));
   const SegmentLight seg = model->segment(view_dir(80, 10), 0.0);
   EXPECT_EQ(seg.transmittance, Rgb{1.0f});
   EXPECT_EQ(seg.inscatter, Rgb{0.0f});
@@ -74,7 +76,7 @@ TEST(HoffmanPreetham, ZeroLengthIsTransparentAndDark) {
 
 TEST(HoffmanPreetham, LongPathSaturatesAtPhaseRatioTimesSun) {
   auto model = make_hoffman_preetham_model(AtmosphereParameters{});
-  model->prepare(conditions(0.0, 40.0, 3.0));
+  model->prepare(conditions(0.0, 40.0));
   const glm::dvec3 v = view_dir(85, 70);
   const double cos_t = v.x * std::sin(40 * model_test::kDeg) + v.z * std::cos(40 * model_test::kDeg);
   const HandGreen inf = hand_green(3.0, 40 * model_test::kDeg, cos_t, 1e12);
@@ -85,8 +87,8 @@ TEST(HoffmanPreetham, LongPathSaturatesAtPhaseRatioTimesSun) {
 
 TEST(HoffmanPreetham, HomogeneousMediumComposesSegments) {
   // Constant density and a constant source: Lin(a + b) = Lin(a) + Fex(a) Lin(b), Fex(a+b) = Fex(a) Fex(b).
-  auto model = make_hoffman_preetham_model(AtmosphereParameters{});
-  model->prepare(conditions(0.0, 70.0, 4.0));
+  auto model = make_hoffman_preetham_model(at_turbidity(4.0));
+  model->prepare(conditions(0.0, 70.0));
   const glm::dvec3 v = view_dir(88, 20);
   const SegmentLight a = model->segment(v, 3e3), b = model->segment(v, 7e3), ab = model->segment(v, 10e3);
   for (int c = 0; c < 3; ++c) {
@@ -98,7 +100,7 @@ TEST(HoffmanPreetham, HomogeneousMediumComposesSegments) {
 TEST(HoffmanPreetham, SkyIsTheSegmentToTheHomogeneousDomeAndSymmetricInAzimuth) {
   const AtmosphereParameters p;
   auto model = make_hoffman_preetham_model(p);
-  model->prepare(conditions(0.0, 60.0, 3.0));
+  model->prepare(conditions(0.0, 60.0));
   EXPECT_NEAR(hoffman_preetham_dome_distance_m(1.0, p.ground_radius_m, 8000.0), 8000.0, 1e-6);
   EXPECT_NEAR(hoffman_preetham_dome_distance_m(0.0, p.ground_radius_m, 8000.0), std::sqrt(2 * 6360e3 * 8e3 + 64e6), 1e-6);
   for (double zen : {0.0, 30.0, 75.0, 90.0}) {
@@ -110,10 +112,12 @@ TEST(HoffmanPreetham, SkyIsTheSegmentToTheHomogeneousDomeAndSymmetricInAzimuth) 
   }
   // At turbidity 1 the haze is negligible (c = 0.0034e-16) and the zenith is Rayleigh-blue; at
   // turbidity 3 the constant sea-level haze over the 8 km dome (optical depth 1.3) whitens it.
-  model->prepare(conditions(0.0, 30.0, 1.0));
+  model = make_hoffman_preetham_model(at_turbidity(1.0, p));
+  model->prepare(conditions(0.0, 30.0));
   const Rgb clear = model->sky_radiance(view_dir(0, 0));
   EXPECT_GT(clear.b, 2.0f * clear.r);
-  model->prepare(conditions(0.0, 30.0, 3.0));
+  model = make_hoffman_preetham_model(at_turbidity(3.0, p));
+  model->prepare(conditions(0.0, 30.0));
   const Rgb hazy = model->sky_radiance(view_dir(0, 0));
   EXPECT_GT(hazy.r / hazy.b, clear.r / clear.b);
 }
@@ -121,7 +125,7 @@ TEST(HoffmanPreetham, SkyIsTheSegmentToTheHomogeneousDomeAndSymmetricInAzimuth) 
 TEST(HoffmanPreetham, BelowTheHorizonSeesTheSunlitGround) {
   AtmosphereParameters p;  // albedo 0.1
   auto model = make_hoffman_preetham_model(p);
-  model->prepare(conditions(1.0, 30.0, 3.0));
+  model->prepare(conditions(1.0, 30.0));
   // Straight down from 1 m: L0 Fex + Lin with L0 = albedo / pi * E_sun * cos(theta_s) (Lambert).
   const double E = hand_green(3.0, 30 * model_test::kDeg, 0.0, 0.0).sun;
   const Rgb down = model->sky_radiance(view_dir(180, 0));
@@ -129,14 +133,14 @@ TEST(HoffmanPreetham, BelowTheHorizonSeesTheSunlitGround) {
   const double ground = (down.g - seg.inscatter.g) / seg.transmittance.g;
   EXPECT_NEAR(ground, 0.1 / kPi * E * std::cos(30 * model_test::kDeg), 1e-4 * ground);
   // Between the horizontal and the geometric horizon of an elevated observer: the horizontal sky.
-  model->prepare(conditions(10e3, 30.0, 3.0));
+  model->prepare(conditions(10e3, 30.0));
   const double horizontal_dome_m = hoffman_preetham_dome_distance_m(0.0, p.ground_radius_m, 8000.0);
   EXPECT_EQ(model->sky_radiance(view_dir(91, 0)), model->segment(view_dir(91, 0), horizontal_dome_m).inscatter);
 }
 
 TEST(HoffmanPreetham, SunBelowTheHorizonGivesABlackSky) {
   auto model = make_hoffman_preetham_model(AtmosphereParameters{});
-  model->prepare(conditions(0.0, 95.0, 3.0));
+  model->prepare(conditions(0.0, 95.0));
   EXPECT_EQ(model->sky_radiance(view_dir(60, 0)), Rgb{0.0f});
 }
 
@@ -145,7 +149,8 @@ TEST(HoffmanPreetham, FiniteAndNonNegativeAtTheHardCases) {
   for (double T : {1.0, 3.0, 10.0})
     for (double alt : {0.0, 30e3})
       for (double sun : {0.0, 45.0, 89.99, 90.0, 90.01, 100.0, 180.0}) {
-        const SkyConditions c = conditions(alt, sun, T);
+        model = make_hoffman_preetham_model(at_turbidity(T));
+        const SkyConditions c = conditions(alt, sun);
         ASSERT_FALSE(model->refuse(c).has_value());
         model->prepare(c);
         for (const glm::dvec3& v : model_test::hard_views(sun)) {
@@ -161,10 +166,10 @@ TEST(HoffmanPreetham, FiniteAndNonNegativeAtTheHardCases) {
 
 TEST(HoffmanPreetham, RefusesTurbidityBelowOneAndRebuildsOnlyOnChange) {
   auto model = make_hoffman_preetham_model(AtmosphereParameters{});
-  EXPECT_TRUE(model->refuse(conditions(0.0, 30.0, 0.9)).has_value());
-  EXPECT_TRUE(model->prepare(conditions(0.0, 30.0, 3.0)));
-  EXPECT_FALSE(model->prepare(conditions(0.0, 30.0, 3.0)));
-  EXPECT_TRUE(model->prepare(conditions(0.0, 31.0, 3.0)));
+  EXPECT_TRUE(make_hoffman_preetham_model(at_turbidity(0.9))->refuse(conditions(0.0, 30.0)).has_value());
+  EXPECT_TRUE(model->prepare(conditions(0.0, 30.0)));
+  EXPECT_FALSE(model->prepare(conditions(0.0, 30.0)));
+  EXPECT_TRUE(model->prepare(conditions(0.0, 31.0)));
   EXPECT_EQ(model->rebuild_count(), 2u);
 }
 

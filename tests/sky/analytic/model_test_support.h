@@ -19,12 +19,18 @@ inline glm::dvec3 view_dir(double zenith_deg, double azimuth_deg) {
   return {std::sin(t) * std::cos(p), std::sin(t) * std::sin(p), std::cos(t)};
 }
 
-inline SkyConditions conditions(double altitude_m, double sun_zenith_deg, double turbidity) {
+inline SkyConditions conditions(double altitude_m, double sun_zenith_deg) {
   SkyConditions c;
   c.observer_altitude_m = altitude_m;
   c.sun_zenith_rad = sun_zenith_deg * kDeg;
-  c.turbidity = turbidity;
   return c;
+}
+
+// An atmosphere at turbidity T (the default one unless given): a model's aerosol amount is fixed
+// when the model is built, so a test of several turbidities builds a model for each.
+inline AtmosphereParameters at_turbidity(double turbidity, AtmosphereParameters p = {}) {
+  p.turbidity = turbidity;
+  return p;
 }
 
 inline bool finite_non_negative(Rgb c) { return is_finite(c) && c.r >= 0.0f && c.g >= 0.0f && c.b >= 0.0f; }

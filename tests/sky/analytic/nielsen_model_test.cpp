@@ -19,6 +19,7 @@
 namespace skyrender {
 namespace {
 
+using model_test::at_turbidity;
 using model_test::conditions;
 using model_test::finite_non_negative;
 using model_test::kDeg;
@@ -72,13 +73,13 @@ TEST(Nielsen, ModifiedRayleighPhaseIsNormalised) {
 TEST(Nielsen, AtSeaLevelShortPathsAttenuateLikeHoffmanPreetham) {
   auto n = make_nielsen_model(AtmosphereParameters{});
   auto hp = make_hoffman_preetham_model(AtmosphereParameters{});
-  n->prepare(conditions(0.0, 40.0, 3.0));
-  hp->prepare(conditions(0.0, 40.0, 3.0));
+  n->prepare(conditions(0.0, 40.0));
+  hp->prepare(conditions(0.0, 40.0));
   const SegmentLight a = n->segment(view_dir(90, 30), 100.0), b = hp->segment(view_dir(90, 30), 100.0);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(a.transmittance[c], b.transmittance[c], 1e-5);
   // And the air thins with altitude: the same 10 km horizontal path is clearer at 6 km.
   const SegmentLight low = n->segment(view_dir(90, 0), 10e3);
-  n->prepare(conditions(6e3, 40.0, 3.0));
+  n->prepare(conditions(6e3, 40.0));
   const SegmentLight high = n->segment(view_dir(90, 0), 10e3);
   EXPECT_GT(high.transmittance.b, low.transmittance.b);
   EXPECT_NEAR(-std::log(high.transmittance.g),
@@ -100,10 +101,10 @@ double recovered_sun_green(const AtmosphereModel& m, const glm::dvec3& view, con
 TEST(Nielsen, SunIsExtraterrestrialAtTheTopAndBeerLawBelow) {
   auto m = make_nielsen_model(AtmosphereParameters{});
   const double k_e0 = rgb_per_spectral_unit()[1] * extraterrestrial_irradiance_at_rgb_W_m2_nm()[1];
-  m->prepare(conditions(60e3, 0.0, 3.0));
+  m->prepare(conditions(60e3, 0.0));
   EXPECT_NEAR(recovered_sun_green(*m, view_dir(90, 0), {0, 0, 1}, 200e3), k_e0, 2e-3 * k_e0);
   // Sun at the zenith from the ground: the vertical column, exact.
-  m->prepare(conditions(0.0, 0.0, 3.0));
+  m->prepare(conditions(0.0, 0.0));
   const double tau = rayleigh_beta_from_refractive_index_per_m(550.0) * HR * (1 - std::exp(-60e3 / HR)) +
                      mie_beta_from_turbidity_per_m(3.0, 550.0) * HM;
   EXPECT_NEAR(recovered_sun_green(*m, view_dir(90, 0), {0, 0, 1}, 100.0), k_e0 * std::exp(-tau), 2e-3 * k_e0 * std::exp(-tau));
@@ -111,18 +112,18 @@ TEST(Nielsen, SunIsExtraterrestrialAtTheTopAndBeerLawBelow) {
 
 TEST(Nielsen, SunSetsLaterAtAltitude) {
   auto m = make_nielsen_model(AtmosphereParameters{});
-  m->prepare(conditions(0.0, 93.0, 3.0));
+  m->prepare(conditions(0.0, 93.0));
   EXPECT_EQ(m->sky_radiance(view_dir(60, 0)), Rgb{0.0f});
-  m->prepare(conditions(30e3, 93.0, 3.0));  // the horizon dips 5.6 deg at 30 km
+  m->prepare(conditions(30e3, 93.0));  // the horizon dips 5.6 deg at 30 km
   EXPECT_GT(luminance(m->sky_radiance(view_dir(60, 0))), 0.0f);
-  m->prepare(conditions(30e3, 97.0, 3.0));
+  m->prepare(conditions(30e3, 97.0));
   EXPECT_EQ(m->sky_radiance(view_dir(60, 0)), Rgb{0.0f});
 }
 
 TEST(Nielsen, SkyTableAgreesWithTheDirectPath) {
   auto m = make_nielsen_model(AtmosphereParameters{});
   for (double alt : {0.0, 12e3, 30e3}) {
-    m->prepare(conditions(alt, 70.0, 3.0));
+    m->prepare(conditions(alt, 70.0));
     const double r0 = R + alt;
     const double mu_h = earth::mu_horizon(r0);
     for (double zen : {0.0, 30.0, 60.0, 80.0, 88.0, 89.5, 90.0}) {
@@ -152,7 +153,8 @@ TEST(Nielsen, FiniteAndNonNegativeAtTheHardCases) {
   for (double T : {1.0, 3.0, 10.0})
     for (double alt : {0.0, 30e3, 60e3})
       for (double sun : {0.0, 45.0, 89.99, 90.0, 90.01, 95.0, 180.0}) {
-        const SkyConditions c = conditions(alt, sun, T);
+        model = make_nielsen_model(at_turbidity(T));
+        const SkyConditions c = conditions(alt, sun);
         ASSERT_FALSE(model->refuse(c).has_value());
         model->prepare(c);
         for (const glm::dvec3& v : model_test::hard_views(sun)) {
@@ -167,9 +169,10 @@ TEST(Nielsen, FiniteAndNonNegativeAtTheHardCases) {
   const SegmentLight zero = model->segment(view_dir(30, 0), 0.0);
   EXPECT_EQ(zero.transmittance, Rgb{1.0f});
   EXPECT_EQ(zero.inscatter, Rgb{0.0f});
-  EXPECT_TRUE(model->refuse(conditions(0.0, 30.0, 0.5)).has_value());
+  EXPECT_TRUE(make_nielsen_model(at_turbidity(0.5))->refuse(conditions(0.0, 30.0)).has_value());
   // Refused conditions prepared anyway still give finite numbers (turbidity clamped to 1).
-  model->prepare(conditions(0.0, 30.0, 0.5));
+  model = make_nielsen_model(at_turbidity(0.5));
+  model->prepare(conditions(0.0, 30.0));
   EXPECT_TRUE(finite_non_negative(model->sky_radiance(view_dir(30, 0))));
 }
 

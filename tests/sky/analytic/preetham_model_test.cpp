@@ -16,6 +16,7 @@
 namespace skyrender {
 namespace {
 
+using model_test::at_turbidity;
 using model_test::conditions;
 using model_test::finite_non_negative;
 using model_test::kDeg;
@@ -61,7 +62,8 @@ TEST(PreethamModel, ZenithIsTheZenithFormulaAndSkyIsSymmetric) {
   auto model = make_preetham_model(AtmosphereParameters{});
   for (double T : {2.0, 4.0, 9.0})
     for (double sun : {10.0, 45.0, 80.0}) {
-      model->prepare(conditions(0.0, sun, T));
+      model = make_preetham_model(at_turbidity(T));
+      model->prepare(conditions(0.0, sun));
       const Yxy zen = to_Yxy(to_xyz(model->sky_radiance(view_dir(0, 0))));
       EXPECT_NEAR(zen.Y, 1000.0 * preetham_zenith_luminance_kcd_m2(T, sun * kDeg), 1e-4 * zen.Y) << T << " " << sun;
       EXPECT_NEAR(zen.x, preetham_zenith_x(T, sun * kDeg), 2e-4);
@@ -76,19 +78,20 @@ TEST(PreethamModel, ZenithIsTheZenithFormulaAndSkyIsSymmetric) {
 
 TEST(PreethamModel, RefusesTheKnownFailureRanges) {
   auto model = make_preetham_model(AtmosphereParameters{});
-  EXPECT_TRUE(model->refuse(conditions(0.0, 0.0, 1.0)).has_value());   // Y_z < 0
-  EXPECT_TRUE(model->refuse(conditions(0.0, 60.0, 1.1)).has_value());  // B_Y > 0
-  EXPECT_TRUE(model->refuse(conditions(0.0, 60.0, 1.5)).has_value());  // F_Y(0, theta_s) < 0
-  EXPECT_TRUE(model->refuse(conditions(0.0, 60.0, 1.7)).has_value());  // F_Y(0, theta_s) near 0
-  EXPECT_TRUE(model->refuse(conditions(0.0, 95.0, 3.0)).has_value());  // sun below the horizon
-  EXPECT_TRUE(model->refuse(conditions(0.0, 90.0, 11.5)).has_value()); // Y_z < 0 at a horizon sun
-  EXPECT_FALSE(model->refuse(conditions(0.0, 60.0, 1.9)).has_value());
-  EXPECT_FALSE(model->refuse(conditions(30e3, 90.0, 10.0)).has_value());
+  EXPECT_TRUE(make_preetham_model(at_turbidity(1.0))->refuse(conditions(0.0, 0.0)).has_value());   // Y_z < 0
+  EXPECT_TRUE(make_preetham_model(at_turbidity(1.1))->refuse(conditions(0.0, 60.0)).has_value());  // B_Y > 0
+  EXPECT_TRUE(make_preetham_model(at_turbidity(1.5))->refuse(conditions(0.0, 60.0)).has_value());  // F_Y(0, theta_s) < 0
+  EXPECT_TRUE(make_preetham_model(at_turbidity(1.7))->refuse(conditions(0.0, 60.0)).has_value());  // F_Y(0, theta_s) near 0
+  EXPECT_TRUE(model->refuse(conditions(0.0, 95.0)).has_value());  // sun below the horizon
+  EXPECT_TRUE(make_preetham_model(at_turbidity(11.5))->refuse(conditions(0.0, 90.0)).has_value()); // Y_z < 0 at a horizon sun
+  EXPECT_FALSE(make_preetham_model(at_turbidity(1.9))->refuse(conditions(0.0, 60.0)).has_value());
+  EXPECT_FALSE(make_preetham_model(at_turbidity(10.0))->refuse(conditions(30e3, 90.0)).has_value());
   // Where it accepts, the luminance is positive in every sky direction (the guards are enough).
   for (double T : {1.85, 2.0, 6.0, 10.0})
     for (double sun : {0.0, 30.0, 60.0, 89.0, 90.0}) {
-      ASSERT_FALSE(model->refuse(conditions(0.0, sun, T)).has_value()) << T << " " << sun;
-      model->prepare(conditions(0.0, sun, T));
+      ASSERT_FALSE(make_preetham_model(at_turbidity(T))->refuse(conditions(0.0, sun)).has_value()) << T << " " << sun;
+      model = make_preetham_model(at_turbidity(T));
+      model->prepare(conditions(0.0, sun));
       for (double zen = 0.0; zen <= 90.0; zen += 5.0)
         for (double az = 0.0; az <= 180.0; az += 15.0)
           EXPECT_GT(luminance(model->sky_radiance(view_dir(zen, az))), 0.0f) << T << " " << sun << " " << zen;
@@ -97,9 +100,9 @@ TEST(PreethamModel, RefusesTheKnownFailureRanges) {
 
 TEST(PreethamModel, AerialPerspectiveMatchesAQuadratureOfTheExponentialDensity) {
   const AtmosphereParameters p;
-  auto model = make_preetham_model(p);
   const double h0 = 500.0, T = 3.0;
-  model->prepare(conditions(h0, 40.0, T));
+  auto model = make_preetham_model(at_turbidity(T, p));
+  model->prepare(conditions(h0, 40.0));
   for (double zen : {0.0, 60.0, 90.0, 100.0}) {
     const glm::dvec3 v = view_dir(zen, 0);
     const double s = zen > 90.0 ? h0 / -v.z : 20e3;  // down to the flat ground, or 20 km
@@ -120,7 +123,7 @@ TEST(PreethamModel, AerialPerspectiveMatchesAQuadratureOfTheExponentialDensity) 
 
 TEST(PreethamModel, GroundBelowTheHorizonIsLitBySunAndSky) {
   auto model = make_preetham_model(AtmosphereParameters{});  // albedo 0.1
-  model->prepare(conditions(1.0, 30.0, 3.0));
+  model->prepare(conditions(1.0, 30.0));
   const SegmentLight seg = model->segment(view_dir(180, 0), 1.0);
   const Rgb ground = (model->sky_radiance(view_dir(180, 0)) - seg.inscatter) / seg.transmittance.g;
   // Lambert: L_ground = albedo / pi * (E_sun cos(theta_s) + E_sky), and E_sky >= pi * (the darkest
@@ -132,7 +135,7 @@ TEST(PreethamModel, GroundBelowTheHorizonIsLitBySunAndSky) {
   EXPECT_GT(luminance(ground), 0.1 * min_sky);
   // Sun at the horizon: no direct light on the ground, only the sky; the ground is then between
   // albedo times the darkest and the brightest sky luminance.
-  model->prepare(conditions(1.0, 90.0, 3.0));
+  model->prepare(conditions(1.0, 90.0));
   const SegmentLight seg90 = model->segment(view_dir(180, 0), 1.0);
   const double g90 = luminance((model->sky_radiance(view_dir(180, 0)) - seg90.inscatter) / seg90.transmittance.g);
   double lo = 1e30, hi = 0.0;
@@ -151,7 +154,8 @@ TEST(PreethamModel, FiniteAndNonNegativeAtTheHardCases) {
   for (double T : {1.85, 3.0, 10.0})
     for (double alt : {0.0, 30e3})
       for (double sun : {0.0, 45.0, 89.99, 90.0}) {
-        const SkyConditions c = conditions(alt, sun, T);
+        model = make_preetham_model(at_turbidity(T));
+        const SkyConditions c = conditions(alt, sun);
         ASSERT_FALSE(model->refuse(c).has_value()) << T << " " << sun;
         model->prepare(c);
         for (const glm::dvec3& v : model_test::hard_views(sun)) {
@@ -163,7 +167,8 @@ TEST(PreethamModel, FiniteAndNonNegativeAtTheHardCases) {
         }
       }
   // Refused conditions prepared anyway still give finite numbers (clamped into the domain).
-  model->prepare(conditions(0.0, 120.0, 0.5));
+  model = make_preetham_model(at_turbidity(0.5));
+  model->prepare(conditions(0.0, 120.0));
   EXPECT_TRUE(finite_non_negative(model->sky_radiance(view_dir(30, 0))));
 }
 

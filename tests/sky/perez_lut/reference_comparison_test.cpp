@@ -115,7 +115,7 @@ TEST(ThesisAgainstReference, AtAndBetweenTheLayers) {
   std::printf("| altitude km | sun zenith deg | lagrange median | p95 | max dxy | log-luminance median | p95 | max dxy |\n");
   for (double h_km : {0.0, 3.0, 6.0, 9.0, 12.0, 16.0, 20.0, 25.0, 30.0})
     for (double sun : {30.0, 60.0, 86.0, 93.0}) {
-      const SkyConditions c{h_km * 1000.0, sun * kDeg, 3.0};
+      const SkyConditions c{h_km * 1000.0, sun * kDeg};
       ThesisModel lagrange(lut, AtmosphereParameters{}, AltitudeInterpolation::kLagrange, "default.lut");
       ThesisModel loglum(lut, AtmosphereParameters{}, AltitudeInterpolation::kLogLuminance, "default.lut");
       const Errors a = compare(lagrange, *reference, c), b = compare(loglum, *reference, c);
@@ -144,8 +144,10 @@ TEST(ThesisAgainstReference, BetweenCellsTheInterpolationCostsLessThanTheFit) {
     auto reference = make_reference_sky_source(AtmosphereParameters{}, T);  // its tables: once per T
     for (double sun : {35.0, 62.5, 84.5, 89.5}) {
       for (double h_km : {0.0, 12.0}) {
-        const SkyConditions c{h_km * 1000.0, sun * kDeg, T};
-        ThesisModel model(lut, AtmosphereParameters{}, AltitudeInterpolation::kLogLuminance, "default.lut");
+        const SkyConditions c{h_km * 1000.0, sun * kDeg};
+        AtmosphereParameters atmosphere;
+        atmosphere.turbidity = T;
+        ThesisModel model(lut, atmosphere, AltitudeInterpolation::kLogLuminance, "default.lut");
         const Errors interpolated = compare(model, *reference, c);
         // A one-cell LUT fitted at c itself.
         ThesisLut here = lut;
@@ -153,7 +155,7 @@ TEST(ThesisAgainstReference, BetweenCellsTheInterpolationCostsLessThanTheFit) {
         const SkyMap map = simulate_sky_map(*reference, c, lut.direction_set, lut.horizon_mapping);
         const LutCell cell = fit_sky_map(map, nullptr, "here");
         here.cells.assign(4, cell);
-        ThesisModel fitted(here, AtmosphereParameters{}, AltitudeInterpolation::kLogLuminance, "here");
+        ThesisModel fitted(here, atmosphere, AltitudeInterpolation::kLogLuminance, "here");
         const Errors direct = compare(fitted, *reference, c);
         std::printf("| %g | %g | %g | %.3f | %.3f | %.3f | %.3f |\n", h_km, T, sun, interpolated.median,
                     interpolated.p95, direct.median, direct.p95);

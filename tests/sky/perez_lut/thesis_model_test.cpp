@@ -20,18 +20,28 @@ namespace {
 
 constexpr double kDeg = kPi / 180.0;
 
-ThesisModel make_model(AltitudeInterpolation s = AltitudeInterpolation::kLogLuminance) {
-  return ThesisModel(test::small_synthetic_lut(), AtmosphereParameters{}, s, "synthetic.lut");
+AtmosphereParameters with_turbidity(double turbidity) {
+  AtmosphereParameters a;
+  a.turbidity = turbidity;
+  return a;
+}
+
+ThesisModel make_model(AltitudeInterpolation s = AltitudeInterpolation::kLogLuminance, double turbidity = 3.0) {
+  return ThesisModel(test::small_synthetic_lut(), with_turbidity(turbidity), s, "synthetic.lut");
 }
 
 glm::dvec3 dir(double zenith_deg, double azimuth_deg) { return to_sun_frame({zenith_deg * kDeg, azimuth_deg * kDeg}); }
 
 TEST(ThesisModel, ReproducesTheSourceSkyAtLayerAltitudesAndCellConditions) {
   for (AltitudeInterpolation s : {AltitudeInterpolation::kLagrange, AltitudeInterpolation::kLogLuminance}) {
-    ThesisModel m = make_model(s);
-    auto source = make_synthetic_sky_model(0.0);
-    for (const SkyConditions c : {SkyConditions{0.0, 30 * kDeg, 3.0}, SkyConditions{12000.0, 60 * kDeg, 6.0},
-                                  SkyConditions{30000.0, 80 * kDeg, 1.5}}) {
+    struct Case {
+      SkyConditions c;
+      double turbidity;
+    };
+    for (const Case& k : {Case{{0.0, 30 * kDeg}, 3.0}, Case{{12000.0, 60 * kDeg}, 6.0}, Case{{30000.0, 80 * kDeg}, 1.5}}) {
+      const SkyConditions c = k.c;
+      ThesisModel m = make_model(s, k.turbidity);
+      auto source = make_synthetic_sky_model(k.turbidity, 0.0);
       m.prepare(c);
       source->prepare(c);
       for (double zen : {0.0, 20.0, 45.0, 70.0, 85.0})
@@ -51,14 +61,14 @@ TEST(ThesisModel, ReproducesTheSourceSkyAtLayerAltitudesAndCellConditions) {
 
 TEST(ThesisModel, DoesNotRebuildWhenNothingChanged) {
   ThesisModel m = make_model();
-  const SkyConditions c{5000.0, 40 * kDeg, 3.0};
+  const SkyConditions c{5000.0, 40 * kDeg};
   EXPECT_TRUE(m.prepare(c));
   EXPECT_EQ(m.rebuild_count(), 1u);
   EXPECT_FALSE(m.prepare(c));
   EXPECT_FALSE(m.prepare(c));
   EXPECT_EQ(m.rebuild_count(), 1u);
-  for (SkyConditions changed : {SkyConditions{5001.0, 40 * kDeg, 3.0}, SkyConditions{5001.0, 41 * kDeg, 3.0},
-                                SkyConditions{5001.0, 41 * kDeg, 3.5}}) {
+  for (SkyConditions changed : {SkyConditions{5001.0, 40 * kDeg}, SkyConditions{5001.0, 41 * kDeg},
+                                SkyConditions{5002.0, 41 * kDeg}}) {
     EXPECT_TRUE(m.prepare(changed));
     EXPECT_FALSE(m.prepare(changed));
   }
@@ -67,11 +77,11 @@ TEST(ThesisModel, DoesNotRebuildWhenNothingChanged) {
 
 TEST(ThesisModel, FiniteAtTheHardCases) {
   for (AltitudeInterpolation s : {AltitudeInterpolation::kLagrange, AltitudeInterpolation::kLogLuminance}) {
-    ThesisModel m = make_model(s);
     for (double h : {0.0, 3000.0, 30000.0})
       for (double sun : {0.0, 89.9, 90.0})
         for (double T : {1.5, 10.0}) {
-          const SkyConditions c{h, sun * kDeg, T};
+          ThesisModel m = make_model(s, T);
+          const SkyConditions c{h, sun * kDeg};
           ASSERT_FALSE(m.refuse(c).has_value()) << *m.refuse(c);
           m.prepare(c);
           for (const glm::dvec3& v : {glm::dvec3{0, 0, 1}, glm::dvec3{0, 0, -1}, glm::dvec3{1, 0, 0}, glm::dvec3{0, 1, 0},
@@ -114,11 +124,12 @@ TEST(ThesisModel, FiniteAtTheHardCasesOnTheShippedLut) {
   // The real fits (the shipped LUT, baked from the reference solver), twilight included.
   const std::string path = std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut";
   for (AltitudeInterpolation s : {AltitudeInterpolation::kLagrange, AltitudeInterpolation::kLogLuminance}) {
-    ThesisModel m(read_lut(path), AtmosphereParameters{}, s, path);
+    const ThesisLut lut = read_lut(path);
     for (double h : {0.0, 9000.0, 30000.0})
       for (double sun : {0.0, 90.0, 96.0})
         for (double T : {1.5, 10.0}) {
-          const SkyConditions c{h, sun * kDeg, T};
+          ThesisModel m(lut, with_turbidity(T), s, path);
+          const SkyConditions c{h, sun * kDeg};
           ASSERT_FALSE(m.refuse(c).has_value());
           m.prepare(c);
           for (int row = 0; row < SkyTexture::kRows; ++row)
@@ -136,7 +147,7 @@ TEST(ThesisModel, FiniteAtTheHardCasesOnTheShippedLut) {
 
 TEST(ThesisModel, DegenerateViewsStayFinite) {
   ThesisModel m = make_model();
-  m.prepare({2000.0, 30 * kDeg, 3.0});
+  m.prepare({2000.0, 30 * kDeg});
   const double nan = std::nan("");
   for (const glm::dvec3& v : {glm::dvec3{0, 0, 0}, glm::dvec3{nan, 0, 1}, glm::dvec3{0, 0, nan}, glm::dvec3{3, 4, 12}}) {
     EXPECT_TRUE(is_finite(m.sky_radiance(v)));
@@ -149,7 +160,7 @@ TEST(ThesisModel, DegenerateViewsStayFinite) {
 
 TEST(ThesisModel, ZeroLengthSegmentIsTransparent) {
   ThesisModel m = make_model();
-  m.prepare({2000.0, 30 * kDeg, 3.0});
+  m.prepare({2000.0, 30 * kDeg});
   const SegmentLight seg = m.segment(dir(100, 0), 0.0);
   EXPECT_EQ(seg.transmittance, Rgb(1.0f));
   EXPECT_EQ(seg.inscatter, Rgb(0.0f));
@@ -158,7 +169,7 @@ TEST(ThesisModel, ZeroLengthSegmentIsTransparent) {
 TEST(ThesisModel, SegmentIsBeersLawWithTheSkyColour) {
   ThesisModel m = make_model();
   const AtmosphereParameters a;
-  m.prepare({0.0, 30 * kDeg, 3.0});
+  m.prepare({0.0, 30 * kDeg});
   // A horizontal 1 km segment at the ground rises dz = d^2 / (2 R) = 0.0786 m, so the mean density
   // of each constituent is 1 - dz / (2 H) to 1e-12, and tau = sum eps0 d (1 - dz / (2 H)).
   const glm::dvec3 v = dir(90, 90);
@@ -179,7 +190,7 @@ TEST(ThesisModel, SegmentIsBeersLawWithTheSkyColour) {
 // front of the ground), not to the geometric horizon's colour.
 TEST(ThesisModel, BelowTheHorizontalTheSegmentFadesToTheMirroredSky) {
   ThesisModel m = make_model();
-  m.prepare({3000.0, 70 * kDeg, 3.0});
+  m.prepare({3000.0, 70 * kDeg});
   for (double zenith : {95.0, 120.0, 170.0}) {
     const SegmentLight seg = m.segment(dir(zenith, 40), 5000.0);
     const Rgb mirrored = m.sky_radiance(dir(180.0 - zenith, 40));
@@ -189,10 +200,11 @@ TEST(ThesisModel, BelowTheHorizontalTheSegmentFadesToTheMirroredSky) {
 
 TEST(ThesisModel, RefusesConditionsOutsideTheLut) {
   ThesisModel m = make_model();
-  EXPECT_TRUE(m.refuse({31000.0, 0.0, 3.0}).has_value());
-  EXPECT_TRUE(m.refuse({0.0, 0.0, 1.2}).has_value());
-  EXPECT_TRUE(m.refuse({0.0, 95 * kDeg, 3.0}).has_value());
-  EXPECT_FALSE(m.refuse({0.0, 90 * kDeg, 10.0}).has_value());
+  EXPECT_TRUE(m.refuse({31000.0, 0.0}).has_value());
+  EXPECT_TRUE(make_model(AltitudeInterpolation::kLogLuminance, 1.2).refuse({0.0, 0.0}).has_value());  // turbidity below the LUT
+  EXPECT_FALSE(make_model(AltitudeInterpolation::kLogLuminance, 10.0).refuse({0.0, 0.0}).has_value());
+  EXPECT_TRUE(m.refuse({0.0, 95 * kDeg}).has_value());
+  EXPECT_FALSE(m.refuse({0.0, 90 * kDeg}).has_value());
   EXPECT_NE(m.valid_range().find("turbidity 1.5 to 10"), std::string::npos) << m.valid_range();
 }
 
@@ -264,11 +276,11 @@ namespace {
 // between: away from the sun no clear sky is brighter than a few 10^4 cd/m^2. Before the gradation
 // floor (thesis_model.cpp, layer_gradation_cosine) it reached 1.8e8 cd/m^2 at 12 km.
 TEST(ThesisModel, ShippedSkyIsBoundedUpToTheGeometricHorizon) {
-  ThesisModel m(read_lut(std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut"), AtmosphereParameters{},
+  ThesisModel m(read_lut(std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut"), with_turbidity(2.0),
                 AltitudeInterpolation::kLogLuminance, "default.lut");
   for (double h : {0.0, 3000.0, 6000.0, 12000.0, 20000.0, 30000.0}) {
     for (double sun_deg : {30.0, 60.0, 85.0}) {
-      m.prepare({h, sun_deg * kDegToRad, 2.0});
+      m.prepare({h, sun_deg * kDegToRad});
       const double horizon_deg = 90.0 + horizon_dip_rad(h) / kDegToRad;
       for (double zenith = 60.0; zenith <= horizon_deg; zenith += 0.25) {
         for (double azimuth = 60.0; azimuth <= 180.0; azimuth += 30.0) {

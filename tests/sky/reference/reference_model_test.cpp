@@ -29,13 +29,15 @@ TEST(ReferenceModel, NameRangeAndRefusals) {
   ReferenceModel m(AtmosphereParameters{}, coarse());
   EXPECT_EQ(m.name(), "reference");
   EXPECT_FALSE(m.valid_range().empty());
-  EXPECT_FALSE(m.refuse({0.0, 0.0, 3.0}).has_value());
-  EXPECT_FALSE(m.refuse({60000.0, 96.0 * kDegToRad, 10.0}).has_value());
-  EXPECT_TRUE(m.refuse({60001.0, 0.0, 3.0}).has_value());
-  EXPECT_TRUE(m.refuse({-1.0, 0.0, 3.0}).has_value());
-  EXPECT_TRUE(m.refuse({1000.0, 96.5 * kDegToRad, 3.0}).has_value());
-  EXPECT_TRUE(m.refuse({1000.0, 10 * kDegToRad, 0.5}).has_value());
-  EXPECT_THROW(m.prepare({1000.0, 97.0 * kDegToRad, 3.0}), InputError);
+  EXPECT_FALSE(m.refuse({0.0, 0.0}).has_value());
+  EXPECT_FALSE(m.refuse({60000.0, 96.0 * kDegToRad}).has_value());
+  EXPECT_TRUE(m.refuse({60001.0, 0.0}).has_value());
+  EXPECT_TRUE(m.refuse({-1.0, 0.0}).has_value());
+  EXPECT_TRUE(m.refuse({1000.0, 96.5 * kDegToRad}).has_value());
+  AtmosphereParameters thin;
+  thin.turbidity = 0.5;  // below 1: no atmosphere has less aerosol than none
+  EXPECT_THROW(ReferenceModel(thin, coarse()), InputError);
+  EXPECT_THROW(m.prepare({1000.0, 97.0 * kDegToRad}), InputError);
   EXPECT_TRUE(make_reference_model(AtmosphereParameters{}, coarse()) != nullptr);
 }
 
@@ -57,26 +59,31 @@ TEST(ReferenceModel, IdentityNamesTheSolverAndChangesWithTheAtmosphere) {
 
 TEST(ReferenceModel, PrepareRebuildsOnlyWhenConditionsChange) {
   ReferenceModel m(AtmosphereParameters{}, coarse());
-  const SkyConditions a{2000.0, 40 * kDegToRad, 3.0};
+  const SkyConditions a{2000.0, 40 * kDegToRad};
   EXPECT_TRUE(m.prepare(a));
   EXPECT_FALSE(m.prepare(a));
   EXPECT_EQ(m.rebuild_count(), 1u);
+  const ReferenceSolver* solver = &m.solver();
   SkyConditions b = a;
-  b.turbidity = 5.0;
-  EXPECT_TRUE(m.prepare(b));
-  const ReferenceSolver* five = &m.solver();
-  EXPECT_TRUE(m.prepare(a));  // back to turbidity 3: its solver is reused
-  EXPECT_TRUE(m.prepare(b));
-  EXPECT_EQ(&m.solver(), five);
-  EXPECT_EQ(m.rebuild_count(), 4u);
-  EXPECT_DOUBLE_EQ(m.solver().atmosphere().turbidity(), 5.0);
+  b.observer_altitude_m = 2500.0;
+  EXPECT_TRUE(m.prepare(b));  // a new view table; the solver's tables are kept
+  EXPECT_TRUE(m.prepare(a));
+  EXPECT_EQ(&m.solver(), solver);
+  EXPECT_EQ(m.rebuild_count(), 3u);
+  // The turbidity is the atmosphere's, fixed when the model is built.
+  AtmosphereParameters hazy;
+  hazy.turbidity = 5.0;
+  ReferenceModel h(hazy, coarse());
+  h.prepare(a);
+  EXPECT_DOUBLE_EQ(h.solver().atmosphere().turbidity(), 5.0);
+  EXPECT_DOUBLE_EQ(m.solver().atmosphere().turbidity(), 3.0);
 }
 
 // Per-pixel answers from the view table against spectrum_to_rgb of the exact spectra: luminance
 // within 2 % (1 % RMS) over the sky and the ground, and mirror symmetric about the sun's plane.
 TEST(ReferenceModel, ViewTableMatchesExactSpectra) {
   ReferenceModel m(AtmosphereParameters{}, coarse());
-  ASSERT_TRUE(m.prepare({3000.0, 60 * kDegToRad, 3.0}));
+  ASSERT_TRUE(m.prepare({3000.0, 60 * kDegToRad}));
   double sum2 = 0.0;
   int n = 0;
   for (double th = 1.3; th < 180.0; th += 7.1) {
