@@ -6,7 +6,9 @@
 #include "core/bake/bake.h"
 #include "core/common/error.h"
 #include "core/common/text.h"
+#include "core/sky/analytic/cie_sky_models.h"
 #include "core/sky/analytic/hoffman_preetham_model.h"
+#include "core/sky/analytic/hosek_wilkie_model.h"
 #include "core/sky/analytic/nielsen_model.h"
 #include "core/sky/analytic/preetham_model.h"
 #include "core/sky/none_model.h"
@@ -62,9 +64,12 @@ const std::vector<ModelEntry>& model_registry() {
        [](const ModelBuildOptions&) { return make_none_model(); }},
       // Names of the contract that this build does not have yet: refused as such, not as unknown.
       {"precomputed", "reference physics precomputed into tables (not in this build)", "", {}},
-      {"hosek-wilkie", "Hosek & Wilkie 2012 (not in this build)", "", {}},
-      {"cie-clear", "the CIE clear-sky luminance distribution (not in this build)", "", {}},
-      {"cie-overcast", "Moon & Spencer's overcast sky (not in this build)", "", {}},
+      {"hosek-wilkie", "Hosek & Wilkie 2012 (ground-level sky, CIE XYZ data) with Preetham's aerial perspective", "",
+       [](const ModelBuildOptions& o) { return make_hosek_wilkie_model(o.atmosphere); }},
+      {"cie-clear", "CIE S 011 standard clear sky (type 12), Preetham's zenith luminance, with Preetham's aerial perspective", "",
+       [](const ModelBuildOptions& o) { return make_cie_clear_model(o.atmosphere); }},
+      {"cie-overcast", "Moon & Spencer's overcast sky, Krochmann & Seidl's zenith luminance, haze toward the horizon sky", "",
+       [](const ModelBuildOptions& o) { return make_cie_overcast_model(o.atmosphere); }},
   };
   return registry;
 }
