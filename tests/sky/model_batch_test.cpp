@@ -49,7 +49,7 @@ struct Case {
 
 std::vector<Case> cases() {
   std::vector<Case> c;
-  for (const char* m : {"none", "hoffman-preetham", "nielsen", "preetham", "thesis"})
+  for (const char* m : {"none", "hoffman-preetham", "nielsen", "preetham", "thesis", "hosek-wilkie", "cie-clear", "cie-overcast"})
     for (double h : {0.0, 1500.0, 12000.0, 30000.0})
       for (double sz : {0.0, 45.0, 85.0, 89.5, 93.0})
         for (double t : {2.0, 6.0, 10.0}) c.push_back({m, h, sz, t});
@@ -164,9 +164,11 @@ TEST(ModelBatch, SegmentBatchMatchesThePerDirectionForm) {
 // A lane's bits do not depend on its neighbours or on where the batch ends (padding included).
 TEST(ModelBatch, ALanesAnswerDoesNotDependOnItsBatch) {
   const std::vector<View> v = views();
-  for (const char* name : {"none", "hoffman-preetham", "nielsen", "preetham", "thesis"}) {
+  for (const char* name : {"none", "hoffman-preetham", "nielsen", "preetham", "thesis", "hosek-wilkie", "cie-clear", "cie-overcast"}) {
     bool refused = false;
-    const auto model = prepared({name, 3000.0, 60.0, 4.0}, refused);
+    // The ground-level models refuse 3 km (their bound is 2 km): 1.5 km, still above the ground.
+    const bool ground_level = std::string(name) == "hosek-wilkie" || std::string(name).rfind("cie-", 0) == 0;
+    const auto model = prepared({name, ground_level ? 1500.0 : 3000.0, 60.0, 4.0}, refused);
     ASSERT_FALSE(refused) << name;
     ViewBatch full;
     for (int i = 0; i < ViewBatch::kCapacity; ++i) {

@@ -48,6 +48,7 @@
 #include "core/common/math_constants.h"
 #include "core/sky/analytic/preetham_aerial_perspective.h"
 #include "core/sky/analytic/preetham_sky.h"
+#include "core/sky/analytic/sun_angle_lanes.h"
 #include "core/spectral/color.h"
 
 namespace skyrender {
@@ -132,8 +133,8 @@ class CieSky : public AtmosphereModel {
   void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
     const float mu_h = static_cast<float>(ap_.mu_horizon());
     for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
-      const FloatV x = FloatV::load(views.x + i), z = FloatV::load(views.z + i);
-      const FloatV L = luminance_cd_m2(x, z);
+      const FloatV x = FloatV::load(views.x + i), y = FloatV::load(views.y + i), z = FloatV::load(views.z + i);
+      const FloatV L = luminance_cd_m2(x, y, z);
       (L * FloatV(colour_.r)).store(radiance.r + i);
       (L * FloatV(colour_.g)).store(radiance.g + i);
       (L * FloatV(colour_.b)).store(radiance.b + i);
@@ -156,9 +157,9 @@ class CieSky : public AtmosphereModel {
   // The ground's irradiance (Rgb units: lux per channel).
   virtual Rgb ground_irradiance() const = 0;
   // Luminance (cd m^-2) of a view above the geometric horizon (Z clamped to 90 deg), in double and
-  // on FloatV lanes (views of sun-frame x, z).
+  // on FloatV lanes (views of sun-frame x, y, z).
   virtual double luminance_cd_m2(const glm::dvec3& view) const = 0;
-  virtual FloatV luminance_cd_m2(FloatV x, FloatV z) const = 0;
+  virtual FloatV luminance_cd_m2(FloatV x, FloatV y, FloatV z) const = 0;
 
   // E_sky = int L cos(theta) dOmega over the upper hemisphere (midpoint rule, 32 x 64; symmetric in
   // azimuth about the sun), cd m^-2 sr = lx.
@@ -220,13 +221,14 @@ class CieClearModel final : public CieSky {
     return direct + colour_ * static_cast<float>(sky_illuminance_lx());
   }
   double luminance_cd_m2(const glm::dvec3& view) const override {
-    const double cos_gamma = std::clamp(glm::dot(view, sun_dir_), -1.0, 1.0);
-    return std::max(0.0, scale_cd_m2_ * cie_clear_indicatrix(std::acos(cos_gamma)) * cie_clear_gradation(view.z));
+    // atan2, not acos of the dot: robust to a float view's length (hosek_wilkie_model.cpp, sky()).
+    const double gamma = std::atan2(glm::length(glm::cross(view, sun_dir_)), glm::dot(view, sun_dir_));
+    return std::max(0.0, scale_cd_m2_ * cie_clear_indicatrix(gamma) * cie_clear_gradation(view.z));
   }
-  FloatV luminance_cd_m2(FloatV x, FloatV z) const override {
+  FloatV luminance_cd_m2(FloatV x, FloatV y, FloatV z) const override {
     const FloatV zero(0.0f), one(1.0f);
     const FloatV cos_gamma = max(min(x * FloatV(static_cast<float>(sun_dir_.x)) + z * FloatV(static_cast<float>(sun_dir_.z)), one), FloatV(-1.0f));
-    const FloatV gamma = fast_acos(cos_gamma);
+    const FloatV gamma = sun_angle_rad(x, y, z, static_cast<float>(sun_dir_.x), static_cast<float>(sun_dir_.z));
     const FloatV f = one + FloatV(static_cast<float>(kC)) * (fast_exp(FloatV(static_cast<float>(kD)) * gamma) -
                                                              FloatV(static_cast<float>(std::exp(kD * 0.5 * kPi)))) +
                      FloatV(static_cast<float>(kE)) * cos_gamma * cos_gamma;
@@ -277,7 +279,7 @@ class CieOvercastModel final : public CieSky {
   // E_h = (7 pi / 9) L_z exactly (the quadrature agrees to 1e-3; tested).
   Rgb ground_irradiance() const override { return colour_ * static_cast<float>(7.0 * kPi / 9.0 * zenith_cd_m2_); }
   double luminance_cd_m2(const glm::dvec3& view) const override { return zenith_cd_m2_ * cie_overcast_relative_luminance(view.z); }
-  FloatV luminance_cd_m2(FloatV, FloatV z) const override {
+  FloatV luminance_cd_m2(FloatV, FloatV, FloatV z) const override {
     return FloatV(zenith_f_) * (FloatV(1.0f) + FloatV(2.0f) * max(z, FloatV(0.0f))) * FloatV(1.0f / 3.0f);
   }
 

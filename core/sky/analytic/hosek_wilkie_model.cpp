@@ -57,6 +57,7 @@
 #include "core/common/fast_exp.h"
 #include "core/common/math_constants.h"
 #include "core/sky/analytic/preetham_aerial_perspective.h"
+#include "core/sky/analytic/sun_angle_lanes.h"
 #include "core/spectral/color.h"
 #include "hosek_wilkie_data.inc"
 
@@ -235,10 +236,11 @@ class HosekWilkieModel final : public AtmosphereModel {
     const float mu_h = static_cast<float>(ap_.mu_horizon());
     const FloatV zero(0.0f), one(1.0f), sx(static_cast<float>(sun_dir_.x)), sz(static_cast<float>(sun_dir_.z));
     for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
-      const FloatV x = FloatV::load(views.x + i), z = FloatV::load(views.z + i);
+      const FloatV x = FloatV::load(views.x + i), y = FloatV::load(views.y + i), z = FloatV::load(views.z + i);
       const FloatV cos_theta = max(z, zero);
       const FloatV cos_gamma = max(min(x * sx + z * sz, one), FloatV(-1.0f));
-      const FloatV gamma = fast_acos(cos_gamma), cg2 = cos_gamma * cos_gamma;
+      const FloatV gamma = sun_angle_rad(x, y, z, static_cast<float>(sun_dir_.x), static_cast<float>(sun_dir_.z));
+      const FloatV cg2 = cos_gamma * cos_gamma;
       const FloatV zenith_term = sqrt(cos_theta), inv_ct = one / (cos_theta + FloatV(0.01f));
       FloatV xyz[3] = {zero, zero, zero};
       for (int ch = 0; ch < kChannels; ++ch) {
@@ -270,7 +272,10 @@ class HosekWilkieModel final : public AtmosphereModel {
   // The sky of the file comment at a view above the horizontal (theta clamped to 90 deg).
   Rgb sky(const glm::dvec3& view) const {
     const double cos_gamma = std::clamp(glm::dot(view, sun_dir_), -1.0, 1.0);
-    const double gamma = std::acos(cos_gamma);
+    // atan2 of |v x s| and v . s, not acos(v . s): a view that is a float unit vector is off unit
+    // length by ~6e-8, which acos would read as an angle of up to 2.4e-4 rad at the sun and at the
+    // anti-solar point (sun_angle_lanes.h).
+    const double gamma = std::atan2(glm::length(glm::cross(view, sun_dir_)), glm::dot(view, sun_dir_));
     double xyz[3];
     for (int ch = 0; ch < kChannels; ++ch)
       xyz[ch] = std::max(0.0, kLumensPerWatt * config_[ch].radiance_scale * distribution(config_[ch].p, view.z, gamma, cos_gamma));

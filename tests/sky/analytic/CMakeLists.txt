@@ -4,4 +4,6 @@ skyrender_add_gtest(sky_analytic_tests
           hoffman_preetham_model_test.cpp
           preetham_model_test.cpp
           nielsen_model_test.cpp
+          hosek_wilkie_model_test.cpp
+          cie_sky_models_test.cpp
   LIBS sr_sky_analytic)
