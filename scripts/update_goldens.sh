@@ -10,7 +10,7 @@ set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$root/build/skyrender}"
 [[ -x "$bin" ]] || { echo "update_goldens.sh: no executable $bin (build first, or pass its path)" >&2; exit 2; }
-read -r -a models <<<"${MODELS:-reference thesis hoffman-preetham nielsen preetham none}"
+read -r -a models <<<"${MODELS:-reference thesis hoffman-preetham nielsen preetham hosek-wilkie cie-clear cie-overcast none}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 export XDG_CACHE_HOME="$work/cache"   # fresh tables: the goldens do not depend on a stale cache
