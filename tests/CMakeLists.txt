@@ -25,6 +25,9 @@ function(skyrender_add_gtest name)
   # timeout (Determinism took 501 s of 600 under ASan with another job running).
   if(SKYRENDER_SANITIZE)
     math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 3")
+    # Tests may leave to the Release suite what costs minutes under the sanitizers and adds no
+    # code path there (the full-resolution reference tables): SKYRENDER_SANITIZED says so.
+    target_compile_definitions(${name} PRIVATE SKYRENDER_SANITIZED=1)
   endif()
   # An empty LABELS value would swallow the next property name (the tests got the label
   # "TIMEOUT" and no timeout): add LABELS only when there are labels.

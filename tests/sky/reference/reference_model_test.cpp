@@ -13,10 +13,12 @@
 namespace skyrender {
 namespace {
 
-
+// Coarse tables (consistency, not accuracy, is tested here), cached on disk in the build tree:
+// ctest runs every test in its own process, and each would otherwise precompute the same tables.
 ReferenceModelSettings coarse() {
   ReferenceModelSettings s;
-  s.resolution_scale = 0.6;  // consistency, not accuracy, is tested here
+  s.resolution_scale = 0.6;
+  s.cache_dir = SKYRENDER_TEST_TABLE_CACHE_DIR;
   return s;
 }
 
@@ -73,7 +75,9 @@ TEST(ReferenceModel, PrepareRebuildsOnlyWhenConditionsChange) {
   // The turbidity is the atmosphere's, fixed when the model is built.
   AtmosphereParameters hazy;
   hazy.turbidity = 5.0;
-  ReferenceModel h(hazy, coarse());
+  ReferenceModelSettings tiny = coarse();
+  tiny.resolution_scale = 0.25;  // only the solver's atmosphere is checked here
+  ReferenceModel h(hazy, tiny);
   h.prepare(a);
   EXPECT_DOUBLE_EQ(h.solver().atmosphere().turbidity(), 5.0);
   EXPECT_DOUBLE_EQ(m.solver().atmosphere().turbidity(), 3.0);
