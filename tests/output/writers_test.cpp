@@ -1,0 +1,119 @@
+// core/output: the EXR writer's units, clamping and metadata read back through OIIO, atomic writes
+// (no temporary file left, nothing at the final name on failure), fps.csv's contract header and
+// its rows merged by frame, and run.json's escaping and non-finite numbers.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/common/error.h"
+#include "core/output/image_writers.h"
+#include "core/output/run_log.h"
+
+namespace skyrender {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("skyrender_output_test_" + std::to_string(::getpid()) + "_" +
+                                        std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::size_t files_in(const fs::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+TEST(ExrWriter, WritesKcdPerSquareMetreClampsToHalfAndKeepsMetadata) {
+  TempDir dir;
+  FrameImage image(4, 2);
+  image.at(0, 0) = Rgb{1000.0f, 2000.0f, 500.0f};                // 1, 2, 0.5 kcd/m^2
+  image.at(1, 0) = Rgb{1e9f, 1.0f, 0.0f};                         // beyond half's range
+  image.at(2, 1) = Rgb{0.25f, 0.5f, 0.75f};                       // below half's normal range in kcd
+  const Metadata meta = {{"skyrender:model", std::string("none")}, {"skyrender:frame", 7}, {"skyrender:turbidity", 2.5f}};
+  const fs::path path = dir.path / "frame.exr";
+  write_exr(path.string(), image, meta, "piz");
+  EXPECT_EQ(files_in(dir.path), 1u) << "a temporary file was left behind";
+  Metadata read_meta;
+  const FrameImage back = read_image(path.string(), &read_meta);
+  ASSERT_EQ(back.width, 4);
+  ASSERT_EQ(back.height, 2);
+  // The file holds kcd m^-2 (read_image returns the file's values): half precision, 1e-3 relative.
+  EXPECT_NEAR(back.at(0, 0).r, 1.0f, 1e-3f);
+  EXPECT_NEAR(back.at(0, 0).g, 2.0f, 2e-3f);
+  EXPECT_NEAR(back.at(0, 0).b, 0.5f, 5e-4f);
+  EXPECT_TRUE(std::isfinite(back.at(1, 0).r)) << "a value beyond half's range must clamp, not become Inf";
+  EXPECT_EQ(back.at(1, 0).r, 65504.0f);
+  EXPECT_NEAR(back.at(2, 1).g, 0.5f / kExrUnit_cd_m2, 1e-3f * 0.5f / kExrUnit_cd_m2);
+  bool model = false, frame = false, units = false;
+  for (const MetadataValue& m : read_meta) {
+    const std::string* v = std::get_if<std::string>(&m.value);
+    if (!v) continue;
+    if (m.name == "skyrender:model") model = *v == "none";
+    if (m.name == "skyrender:frame") frame = *v == "7";
+    if (m.name == "skyrender:to_cd_m2") units = *v == "1000";
+  }
+  EXPECT_TRUE(model);
+  EXPECT_TRUE(frame);
+  EXPECT_TRUE(units);
+}
+
+TEST(ExrWriter, AFailedWriteLeavesNothing) {
+  TempDir dir;
+  const fs::path path = dir.path / "no_such_folder" / "frame.exr";
+  FrameImage image(2, 2);
+  EXPECT_ANY_THROW(write_exr(path.string(), image, {}, "piz"));
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(files_in(dir.path), 0u);
+}
+
+TEST(FrameLog, HeaderIsTheContractsAndRowsMergeByFrame) {
+  EXPECT_EQ(FrameLog::header(), "frame,raycast_ms,shade_ms,write_ms,total_ms,fps");  // docs/spec/cli.md
+  TempDir dir;
+  const std::string csv = (dir.path / "fps.csv").string();
+  {
+    FrameLog log(csv);
+    log.add({2, 1.0, 2.0, 3.0, 10.0});
+    log.add({0, 1.5, 2.5, 3.5, 20.0});
+    log.write();
+  }
+  FrameLog resumed(csv);  // an earlier run's rows are kept (--resume)
+  ASSERT_EQ(resumed.rows().size(), 2u);
+  resumed.add({1, 1.0, 1.0, 1.0, 5.0});
+  resumed.write();
+  std::ifstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, FrameLog::header());
+  std::vector<int> frames;
+  while (std::getline(in, line)) frames.push_back(std::stoi(line.substr(0, line.find(','))));
+  EXPECT_EQ(frames, (std::vector<int>{0, 1, 2}));
+  // fps = 1000 / total_ms.
+  EXPECT_NE(FrameLog::row({0, 1.0, 1.0, 1.0, 20.0}).find(",50"), std::string::npos) << FrameLog::row({0, 1.0, 1.0, 1.0, 20.0});
+}
+
+TEST(RunJson, EscapesStringsAndWritesNonFiniteNumbersAsNull) {
+  EXPECT_EQ(json_escape("a\"b\\c\nd\x01"), "\"a\\\"b\\\\c\\nd\\u0001\"");
+  JsonObject o;
+  o.add("nan", std::nan("")).add("inf", std::numeric_limits<double>::infinity()).add("x", 0.5).add("ok", true);
+  const std::string s = o.str();
+  EXPECT_NE(s.find("\"nan\": null"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"inf\": null"), std::string::npos) << s;
+  EXPECT_NE(s.find("\"x\": 0.5"), std::string::npos) << s;
+  EXPECT_EQ(s.find("nan,"), std::string::npos) << s;
+}
+
+}  // namespace
+}  // namespace skyrender
