@@ -12,6 +12,7 @@
 #include "core/common/text.h"
 #include "core/scene/limits.h"
 #include "core/sky/model_registry.h"
+#include "core/sky/perez_lut/sky_directions.h"
 #include "core/spectral/color.h"
 #include "core/spectral/spectral_data.h"
 
@@ -24,9 +25,8 @@ std::string num(double v) { return format_number(v, 9); }
 }  // namespace
 
 std::vector<ViewDirection> thesis_271_directions() {
-  std::vector<ViewDirection> d{{0.0, 0.0}};
-  for (int ring = 1; ring <= 9; ++ring)
-    for (int a = 0; a < 30; ++a) d.push_back({10.0 * ring, 12.0 * a});
+  std::vector<ViewDirection> d;
+  for (const SkyDirectionDeg& s : thesis271_directions_deg()) d.push_back({s.zenith_deg, s.azimuth_deg});
   return d;
 }
 

@@ -12,13 +12,18 @@ namespace skyrender {
 
 std::string_view to_string(DirectionSet s) { return s == DirectionSet::kThesis271 ? "thesis271" : "dense"; }
 
+std::vector<SkyDirectionDeg> thesis271_directions_deg() {
+  std::vector<SkyDirectionDeg> d{{0.0, 0.0}};
+  for (int ring = 1; ring <= 9; ++ring)
+    for (int a = 0; a < 30; ++a) d.push_back({10.0 * ring, 12.0 * a});
+  return d;
+}
+
 std::vector<SkyDirection> make_sky_directions(DirectionSet set, double altitude_m) {
   constexpr double kDeg = kPi / 180.0;
   std::vector<SkyDirection> dirs;
   if (set == DirectionSet::kThesis271) {
-    dirs.push_back({0.0, 0.0});
-    for (int ring = 1; ring <= 9; ++ring)
-      for (int a = 0; a < 30; ++a) dirs.push_back({10.0 * ring * kDeg, 12.0 * a * kDeg});
+    for (const SkyDirectionDeg& d : thesis271_directions_deg()) dirs.push_back({d.zenith_deg * kDeg, d.azimuth_deg * kDeg});
     return dirs;
   }
   const double dip = horizon_dip_rad(altitude_m);

@@ -23,6 +23,13 @@ struct SkyDirection {
   double azimuth_rad = 0.0;  // from the sun's azimuth
 };
 
+// The thesis's 271 directions in degrees, as sky sample files write them (`sky --directions
+// thesis271`): the one definition of the grid; make_sky_directions(kThesis271) converts it.
+struct SkyDirectionDeg {
+  double zenith_deg = 0.0, azimuth_deg = 0.0;
+};
+std::vector<SkyDirectionDeg> thesis271_directions_deg();
+
 // The directions for an observer at altitude_m (kDense depends on the horizon dip).
 std::vector<SkyDirection> make_sky_directions(DirectionSet set, double altitude_m);
 
