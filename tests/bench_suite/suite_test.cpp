@@ -70,8 +70,10 @@ TEST(BenchSuite, ErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(error_of(std::string(kMinimal) + "    pich_deg: 3\n"),
             "suite.yaml:7:5: scenes[0].pich_deg: unknown key (did you mean 'pitch_deg'?); known keys: altitude_m, look, "
             "name, pitch_deg, sun_azimuth_deg, sun_zenith_deg, turbidity, x_m, y_m");
+  std::string models;  // the registry's, in its order
+  for (const std::string& m : available_model_names()) models += (models.empty() ? "" : ", ") + m;
   EXPECT_EQ(error_of(std::string("models: [none, hofman-preetham]\n") + kMinimal),
-            "suite.yaml:1:16: models[1]: unknown model 'hofman-preetham' (did you mean 'hoffman-preetham'?); models: reference, thesis, hoffman-preetham, nielsen, preetham, none");
+            "suite.yaml:1:16: models[1]: unknown model 'hofman-preetham' (did you mean 'hoffman-preetham'?); models: " + models);
   EXPECT_EQ(error_of(std::string("models: [none, none]\n") + kMinimal), "suite.yaml:1:16: models[1]: model 'none' listed twice");
   EXPECT_EQ(error_of(std::string("models: [none]\ntruth: reference\n") + kMinimal),
             "suite.yaml:2:8: truth: the truth model 'reference' is not one of the suite's models");
