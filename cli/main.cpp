@@ -58,6 +58,11 @@ int main(int argc, char** argv) {
                                                ", at most " + std::to_string(sr::kMaxFramePixels) + " pixels a frame)");
   r->add_option("--formats", render.formats, "Images to write, overriding output.formats: exr,png, exr, png or none (none: no images, only "
                                              "fps.csv and run.json, for timing; default: the scene's)");
+  r->add_option("--aovs", render.aovs, "EXR layers beside the beauty R,G,B, overriding output.aovs: a comma-separated list of depth (Z, "
+                                       "float32 m along the view ray; +inf for sky), transmittance, inscatter, object (X.R/G/B, inscatter and "
+                                       "object in kcd/m^2 like the beauty), hit (0 sky, 1 terrain, 2 ground sphere), or all, or none; "
+                                       "beauty = object * transmittance + inscatter, sky pixels: object 0, transmittance 0, inscatter the sky "
+                                       "(default: the scene's, [] none)");
   r->callback([&] { exit_code = sr::run_render(render); });
 
   // sky ------------------------------------------------------------------------------------------

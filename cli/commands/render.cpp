@@ -31,7 +31,7 @@ extern "C" void on_signal(int sig) {
 int run_render(const RenderCommandOptions& o) {
   return run_command("render", [&] {
     // The options' own forms first; their values against the scene (frame size, frame range,
-    // model name, formats) are render_sequence's apply_overrides, before anything is built.
+    // model name, formats, AOVs) are render_sequence's apply_overrides, before anything is built.
     SequenceOptions seq;
     seq.out_dir = o.out_dir;
     seq.model = o.model;
@@ -39,6 +39,7 @@ int run_render(const RenderCommandOptions& o) {
     seq.width = o.width;
     seq.height = o.height;
     seq.formats = o.formats;
+    seq.aovs = o.aovs;
     seq.progress = ::isatty(STDERR_FILENO) != 0;
     if (o.frames) seq.frames = parse_frames_option(*o.frames);
     if (o.shard) std::tie(seq.shard_index, seq.shard_count) = parse_shard_option(*o.shard);

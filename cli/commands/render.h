@@ -1,6 +1,6 @@
 #pragma once
 // `skyrender render SCENE.yaml [--out DIR] [--model NAME] [--frames A:B] [--shard I/N] [--resume]
-//                   [--threads N] [--width W] [--height H] [--formats exr,png|exr|png|none]`
+//                   [--threads N] [--width W] [--height H] [--formats exr,png|exr|png|none] [--aovs LIST]`
 #include <optional>
 #include <string>
 
@@ -19,6 +19,7 @@ struct RenderCommandOptions {
   std::optional<int> threads;         // not given: all cores
   std::optional<int> width, height;
   std::optional<std::string> formats;  // "exr,png", "exr", "png", "none"
+  std::optional<std::string> aovs;     // "depth,transmittance,inscatter,object,hit", "all", "none"
 };
 
 // Returns the exit code: 0 done, 2 bad input, 3 failure while running, 130 interrupted.

@@ -10,6 +10,12 @@ output:
   height: 720
   exr_compression: piz        # none, piz, zip, zips, rle, dwaa, b44 (piz: fast and lossless)
   png_compression_level: 1    # 0..9 (1: fast, about 28 % bigger than 6)
+  aovs: []                    # EXR layers beside the beauty R,G,B (overridden by `render --aovs`; docs/pipeline.md):
+                              #   depth (Z: float32, m along the view ray to the hit, +inf for sky), transmittance
+                              #   (transmittance.R/G/B), inscatter (inscatter.R/G/B, kcd/m^2), object (object.R/G/B:
+                              #   the lit object before the atmosphere, kcd/m^2), hit (0 sky, 1 terrain, 2 ground
+                              #   sphere); `all`: every layer. beauty = object * transmittance + inscatter (sky:
+                              #   object 0, transmittance 0, inscatter the sky). Needs exr in formats.
 
 camera:
   vertical_fov_deg: 45        # pinhole camera, vertical field of view (0.1..179)

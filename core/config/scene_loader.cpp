@@ -47,6 +47,18 @@ void read_output(YamlMap m, OutputSettings& o) {
   if (const auto why = frame_size_problem(o.width, o.height)) m.fail_at(m.node("height"), "height", *why);
   o.exr_compression = m.choice("exr_compression", o.exr_compression, {"none", "piz", "zip", "zips", "rle", "dwaa", "b44"});
   o.png_compression_level = m.integer("png_compression_level", o.png_compression_level, 0, 9);
+  if (m.has("aovs")) {
+    const YAML::Node n = m.node("aovs");
+    if (!n.IsSequence()) m.fail_at(n, "aovs", std::string("expected a list (possibly empty) of ") + kAovNames);
+    AovSet aovs;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string a = n[i].IsScalar() ? n[i].Scalar() : "";
+      if (const auto why = add_aov(a, aovs)) yaml_fail(m.file(), n[i].Mark(), m.key_path("aovs") + "[" + std::to_string(i) + "]", *why);
+    }
+    // The layers are EXR channels: a list without an EXR to hold it is a mistake, not a no-op.
+    if (aovs.any() && !o.write_exr) m.fail_at(n, "aovs", "the layers go into the EXR, and output.formats writes no EXR");
+    o.aovs = aovs;
+  }
   m.finish();
 }
 

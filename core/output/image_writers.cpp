@@ -4,6 +4,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
+#include <functional>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -46,6 +47,10 @@ void write_with_oiio(const std::string& path, const OIIO::ImageSpec& spec, OIIO:
   file.commit();
 }
 
+float component(const Rgb& c, int i) { return i == 0 ? c.r : (i == 1 ? c.g : c.b); }
+
+constexpr float kHalfMax = 65504.0f;
+
 }  // namespace
 
 void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression) {
@@ -60,15 +65,64 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
   spec.attribute("skyrender:units", "kcd/m^2");
   spec.attribute("skyrender:to_cd_m2", kExrUnit_cd_m2);
   apply_metadata(spec, metadata, false);
-  constexpr float kHalfMax = 65504.0f;
-  std::vector<float> scaled(image.pixels.size() * 3);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-    const Rgb& c = image.pixels[i];
-    scaled[3 * i + 0] = std::min(c.r / kExrUnit_cd_m2, kHalfMax);
-    scaled[3 * i + 1] = std::min(c.g / kExrUnit_cd_m2, kHalfMax);
-    scaled[3 * i + 2] = std::min(c.b / kExrUnit_cd_m2, kHalfMax);
+  if (!image.aovs.any()) {
+    // The beauty alone: the default frame, its bytes unchanged by the layers' code.
+    std::vector<float> scaled(image.pixels.size() * 3);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+      const Rgb& c = image.pixels[i];
+      scaled[3 * i + 0] = std::min(c.r / kExrUnit_cd_m2, kHalfMax);
+      scaled[3 * i + 1] = std::min(c.g / kExrUnit_cd_m2, kHalfMax);
+      scaled[3 * i + 2] = std::min(c.b / kExrUnit_cd_m2, kHalfMax);
+    }
+    write_with_oiio(path, spec, OIIO::TypeDesc::FLOAT, scaled.data());
+    return;
   }
-  write_with_oiio(path, spec, OIIO::TypeDesc::FLOAT, scaled.data());
+  // The AOV layers beside the beauty, named as OpenEXR layers ("layer.R") so that oiiotool, Nuke
+  // and Blender see them as layers; half float like the beauty, except Z in float32 (half stops at
+  // 65504 m, and a view along the ground sees farther). Radiance layers in the beauty's kcd m^-2,
+  // clamped like it.
+  const FrameAovs& a = image.aovs;
+  const std::size_t n = image.pixels.size();
+  struct Channel {
+    std::string name;
+    OIIO::TypeDesc type;
+    std::function<float(std::size_t)> value;
+  };
+  const auto radiance = [&](const std::vector<Rgb>& v, int c) {
+    return [&v, c](std::size_t i) { return std::min(component(v[i], c) / kExrUnit_cd_m2, kHalfMax); };
+  };
+  std::vector<Channel> channels;
+  for (int c = 0; c < 3; ++c) channels.push_back({std::string(1, "RGB"[c]), OIIO::TypeDesc::HALF, radiance(image.pixels, c)});
+  if (!a.depth_m.empty()) channels.push_back({"Z", OIIO::TypeDesc::FLOAT, [&](std::size_t i) { return a.depth_m[i]; }});
+  const auto layer = [&](const std::string& name, const std::vector<Rgb>& v, bool is_radiance) {
+    if (v.empty()) return;
+    for (int c = 0; c < 3; ++c) {
+      if (is_radiance) channels.push_back({name + "." + "RGB"[c], OIIO::TypeDesc::HALF, radiance(v, c)});
+      else channels.push_back({name + "." + "RGB"[c], OIIO::TypeDesc::HALF, [&v, c](std::size_t i) { return component(v[i], c); }});
+    }
+  };
+  layer("transmittance", a.transmittance, false);
+  layer("inscatter", a.inscatter, true);
+  layer("object", a.object, true);
+  if (!a.hit.empty()) channels.push_back({"hit", OIIO::TypeDesc::HALF, [&](std::size_t i) { return static_cast<float>(a.hit[i]); }});
+
+  spec.nchannels = static_cast<int>(channels.size());
+  spec.channelnames.clear();
+  spec.channelformats.clear();
+  for (std::size_t c = 0; c < channels.size(); ++c) {
+    spec.channelnames.push_back(channels[c].name);
+    spec.channelformats.push_back(channels[c].type);
+    if (channels[c].name == "Z") spec.z_channel = static_cast<int>(c);
+  }
+  spec.attribute("skyrender:aov_identity", "R,G,B = object * transmittance + inscatter on every pixel; sky: object 0, transmittance 0, "
+                                           "inscatter the sky radiance");
+  if (!a.depth_m.empty()) spec.attribute("skyrender:aov_Z", "m along the view ray to the hit, float32; +inf for sky");
+  if (!a.hit.empty()) spec.attribute("skyrender:aov_hit", "0 sky, 1 terrain, 2 ground sphere");
+  const std::size_t nc = channels.size();
+  std::vector<float> values(n * nc);
+  for (std::size_t c = 0; c < nc; ++c)
+    for (std::size_t i = 0; i < n; ++i) values[i * nc + c] = channels[c].value(i);
+  write_with_oiio(path, spec, OIIO::TypeDesc::FLOAT, values.data());
 }
 
 void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb8, const Metadata& metadata,
@@ -90,9 +144,15 @@ FrameImage read_image(const std::string& path, Metadata* metadata) {
   std::vector<float> buf(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, buf.data()))
     throw InputError(path + ": corrupt or truncated image: " + in->geterror());
+  // The beauty by name (an EXR with AOV layers may store them first); otherwise the first three.
+  int rgb[3] = {0, 1, 2};
+  {
+    const int r = spec.channelindex("R"), g = spec.channelindex("G"), b = spec.channelindex("B");
+    if (r >= 0 && g >= 0 && b >= 0) rgb[0] = r, rgb[1] = g, rgb[2] = b;
+  }
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     const float* p = &buf[i * spec.nchannels];
-    image.pixels[i] = {p[0], p[1], p[2]};
+    image.pixels[i] = {p[rgb[0]], p[rgb[1]], p[rgb[2]]};
   }
   if (metadata) {
     for (const auto& a : spec.extra_attribs) metadata->push_back({a.name().string(), a.get_string()});

@@ -18,6 +18,15 @@ namespace {
 
 constexpr int kTile = 16;
 
+// One pixel of the layers that were asked for (the others are empty).
+void set_aovs(FrameAovs& a, std::size_t p, float depth_m, const Rgb& transmittance, const Rgb& inscatter, const Rgb& object, HitKind kind) {
+  if (!a.depth_m.empty()) a.depth_m[p] = depth_m;
+  if (!a.transmittance.empty()) a.transmittance[p] = transmittance;
+  if (!a.inscatter.empty()) a.inscatter[p] = inscatter;
+  if (!a.object.empty()) a.object[p] = object;
+  if (!a.hit.empty()) a.hit[p] = static_cast<std::uint8_t>(kind);
+}
+
 }  // namespace
 
 SunFrame make_sun_frame(const glm::dvec3& observer_world, const glm::dvec3& sun_world) {
@@ -43,6 +52,7 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   // answered by the model in one call (atmosphere_model.h, ViewBatch). Views in the sun frame in
   // float: the directions are float already, and so is the stored pixel.
   const glm::vec3 fx(frame.x), fy(frame.y), fz(frame.z);
+  const bool aovs = image.aovs.any();
   ViewBatch sky, object;
   int sky_pixel[ViewBatch::kCapacity], object_pixel[ViewBatch::kCapacity];
   glm::vec3 object_direction[ViewBatch::kCapacity];  // world directions, for the hit points
@@ -70,6 +80,10 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
     for (int i = 0; i < sky.count; ++i) {
       const Rgb l = radiance.at(i);
       if (is_finite(l)) image.pixels[sky_pixel[i]] = l; else image.pixels[sky_pixel[i]] = Rgb(0.0f), ++nonfinite;
+      // The sky as a layer stack: nothing behind it (object 0, transmittance 0), the whole
+      // radiance in-scattered, so that beauty = object * transmittance + inscatter here too.
+      if (aovs) set_aovs(image.aovs, sky_pixel[i], std::numeric_limits<float>::infinity(), Rgb(0.0f), image.pixels[sky_pixel[i]],
+                         Rgb(0.0f), HitKind::kSky);
     }
   }
   if (object.count == 0) return;
@@ -93,12 +107,26 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
     }
     const Rgb l0 = lighting_.radiance(s, sun_world);
     const Rgb l = l0 * transmittance.at(i) + radiance.at(i);
-    if (is_finite(l)) image.pixels[p] = l; else image.pixels[p] = Rgb(0.0f), ++nonfinite;
+    // A finite sum has finite terms (an infinite or NaN term, even times 0, is not finite).
+    const bool finite = is_finite(l);
+    if (finite) image.pixels[p] = l; else image.pixels[p] = Rgb(0.0f), ++nonfinite;
+    // The layers hold the very values of the sum above (no second evaluation); a non-finite pixel
+    // is black in every layer, the identity kept.
+    if (aovs) set_aovs(image.aovs, p, t_[p], finite ? transmittance.at(i) : Rgb(0.0f), finite ? radiance.at(i) : Rgb(0.0f),
+                       finite ? l0 : Rgb(0.0f), kind_[p]);
   }
 }
 
 FrameTimes FrameRenderer::render(const FrameSetup& setup, AtmosphereModel& model, FrameImage& image) {
   if (image.width != width_ || image.height != height_) image = FrameImage(width_, height_);
+  // Layers asked for (non-empty) are sized to the frame; the others stay unallocated.
+  const std::size_t n = image.pixels.size();
+  FrameAovs& a = image.aovs;
+  if (!a.depth_m.empty()) a.depth_m.resize(n);
+  if (!a.transmittance.empty()) a.transmittance.resize(n);
+  if (!a.inscatter.empty()) a.inscatter.resize(n);
+  if (!a.object.empty()) a.object.resize(n);
+  if (!a.hit.empty()) a.hit.resize(n);
   FrameTimes times = cast(setup);
 
   const Stopwatch t0;

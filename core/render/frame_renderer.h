@@ -55,6 +55,8 @@ class FrameRenderer {
   FrameRenderer(int width, int height, const Heightfield* terrain, const TerrainTracer* tracer, const Lighting& lighting,
                 bool shadows, Rgb ground_albedo);
 
+  // Fills image.pixels and the AOV layers allocated in image.aovs (FrameImage::allocate_aovs; an
+  // image of another size is replaced by one of the frame's size, without layers).
   FrameTimes render(const FrameSetup& setup, AtmosphereModel& model, FrameImage& image);
   // The ray-cast pass alone (render's first pass): fills hit_kinds() and hit_distances_m().
   FrameTimes cast(const FrameSetup& setup);

@@ -39,7 +39,10 @@ std::optional<WriteDone> FrameWriter::wait() {
 std::optional<WriteDone> FrameWriter::submit(const FrameFiles& files, FrameImage& image, Metadata metadata) {
   std::optional<WriteDone> done = wait();
   std::swap(buffer_, image);
-  if (image.width != buffer_.width || image.height != buffer_.height) image = FrameImage(buffer_.width, buffer_.height);
+  // The first submit gets back the writer's empty buffer: the caller's next frame needs the same
+  // size and the same AOV layers.
+  if (image.width != buffer_.width || image.height != buffer_.height || image.aovs.any() != buffer_.aovs.any())
+    image = FrameImage::like(buffer_);
   pending_ = std::async(std::launch::async, [this, files, meta = std::move(metadata)] { return write(files, meta); });
   return done;
 }

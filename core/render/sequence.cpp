@@ -40,12 +40,14 @@ double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std
 // A frame's file is complete when it exists, has the expected size and all its pixels decode.
 // skyrender renames files into place only when complete, but a copy, a full disk or another tool
 // can leave a truncated file under the final name, and its header alone still reads.
-bool frame_file_complete(const fs::path& path, int width, int height) {
+// An EXR must also hold exactly the channels asked for (`channels`: the beauty and the AOV
+// layers), so that a resume with other layers re-renders it; 0: any RGB image (a PNG).
+bool frame_file_complete(const fs::path& path, int width, int height, int channels = 0) {
   if (!fs::exists(path)) return false;
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) return false;
   const OIIO::ImageSpec& spec = in->spec();
-  bool ok = spec.width == width && spec.height == height && spec.nchannels >= 3;
+  bool ok = spec.width == width && spec.height == height && (channels == 0 ? spec.nchannels >= 3 : spec.nchannels == channels);
   if (ok) {
     std::vector<float> pixels(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
     ok = in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, pixels.data());
@@ -106,6 +108,14 @@ Scene apply_overrides(const Scene& scene_in, const SequenceOptions& o) {
     const ImageFormats formats = parse_formats_option(*o.formats);
     scene.output.write_exr = formats.exr;
     scene.output.write_png = formats.png;
+  }
+  if (o.aovs) scene.output.aovs = parse_aovs_option(*o.aovs);
+  // The layers are EXR channels: layers without an EXR to hold them are a mistake, not a no-op.
+  if (scene.output.aovs.any() && !scene.output.write_exr) {
+    if (o.aovs && o.formats) throw InputError("--aovs " + *o.aovs + ": the layers go into the EXR, and --formats " + *o.formats + " writes no EXR");
+    if (o.aovs) throw InputError("--aovs " + *o.aovs + ": the layers go into the EXR, and output.formats of " + scene.source_file + " writes no EXR");
+    throw InputError((o.formats ? "--formats " + *o.formats : scene.source_file + ": output.formats") + ": writes no EXR for the layers of output.aovs of " + scene.source_file +
+                     " (--aovs none drops them)");
   }
   // create_directories would fail on a file there only after the terrain and tables were built,
   // and as a failure while running (exit 3) rather than the bad input it is.
@@ -265,6 +275,10 @@ LoopTimes render_frames(const SequenceWorld& w, const SequenceOptions& options, 
   FrameRenderer renderer(width, height, w.terrain, w.tracer, w.lighting, scene.terrain.shadows,
                          Rgb(static_cast<float>(scene.atmosphere.ground_albedo)));
   FrameImage image(width, height);
+  const AovSet& aovs = scene.output.aovs;  // allocated only when asked for
+  if (aovs.any()) image.allocate_aovs(aovs.depth, aovs.transmittance, aovs.inscatter, aovs.object, aovs.hit);
+  const int exr_channels = 3 + (aovs.depth ? 1 : 0) + 3 * ((aovs.transmittance ? 1 : 0) + (aovs.inscatter ? 1 : 0) + (aovs.object ? 1 : 0)) +
+                           (aovs.hit ? 1 : 0);
   FrameWriter writer(scene.output, w.encoder, w.exposure_scale, scene.colour.display + " / " + scene.colour.view);
   LoopTimes loop;
   loop.start = Clock::now();
@@ -298,7 +312,7 @@ LoopTimes render_frames(const SequenceWorld& w, const SequenceOptions& options, 
     if (scene.output.write_png) files.png = w.dir / frame_file_name(plan.frame, "png");
     // A frame with no files (--formats none) is never complete: it is rendered for its timing.
     const bool has_files = !files.exr.empty() || !files.png.empty();
-    if (options.resume && has_files && (files.exr.empty() || frame_file_complete(files.exr, width, height)) &&
+    if (options.resume && has_files && (files.exr.empty() || frame_file_complete(files.exr, width, height, exr_channels)) &&
         (files.png.empty() || frame_file_complete(files.png, width, height))) {
       ++result.frames_skipped;
       continue;

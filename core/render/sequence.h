@@ -24,6 +24,7 @@ struct SequenceOptions {
   bool resume = false;     // --resume: skip frames whose files are complete (none without files)
   std::optional<int> width, height;     // --width, --height: output.width, output.height
   std::optional<std::string> formats;   // --formats: "exr,png", "exr", "png" or "none" for output.formats
+  std::optional<std::string> aovs;      // --aovs: "depth,transmittance,...", "all" or "none" for output.aovs
   bool progress = false;   // a progress line on stderr
 };
 

@@ -41,6 +41,25 @@ std::optional<std::string> add_image_format(std::string_view name, ImageFormats&
   return std::nullopt;
 }
 
+std::optional<std::string> add_aov(std::string_view name, AovSet& aovs) {
+  bool* flag = nullptr;
+  if (name == "depth") flag = &aovs.depth;
+  else if (name == "transmittance") flag = &aovs.transmittance;
+  else if (name == "inscatter") flag = &aovs.inscatter;
+  else if (name == "object") flag = &aovs.object;
+  else if (name == "hit") flag = &aovs.hit;
+  else if (name == "all") {
+    if (aovs.any()) return std::string("'all' with other layers listed: each layer once");
+    aovs = AovSet{true, true, true, true, true};
+    return std::nullopt;
+  } else {
+    return "'" + std::string(name) + "' is not an AOV; expected " + kAovNames;
+  }
+  if (*flag) return "'" + std::string(name) + "' listed twice";
+  *flag = true;
+  return std::nullopt;
+}
+
 std::optional<std::string> frame_range_problem(int first, int last, int frame_count) {
   if (first < 0 || last <= first) return "expected A:B with 0 <= A < B (frames A to B-1)";
   if (first >= frame_count)
@@ -79,6 +98,21 @@ ImageFormats parse_formats_option(std::string_view text) {
     start = comma + 1;
   }
   return formats;
+}
+
+AovSet parse_aovs_option(std::string_view text) {
+  AovSet aovs;
+  if (text == "none") return aovs;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t comma = text.find(',', start);
+    const std::string_view name = text.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+    if (name == "none") throw InputError("--aovs " + std::string(text) + ": none cannot be combined with a layer");
+    if (const auto why = add_aov(name, aovs)) throw InputError("--aovs " + std::string(text) + ": " + *why + " (comma-separated, or none)");
+    if (comma == std::string_view::npos) break;
+    start = comma + 1;
+  }
+  return aovs;
 }
 
 std::pair<int, int> parse_frames_option(std::string_view text) {

@@ -54,6 +54,24 @@ struct ImageFormats {
 // `formats`, or says what was expected.
 std::optional<std::string> add_image_format(std::string_view name, ImageFormats& formats);
 
+// The AOV layers a render adds to its EXR beside the beauty R,G,B (the scene's output.aovs, the
+// --aovs option; docs/pipeline.md): depth (channel Z, float32 metres along the view ray, +inf for
+// sky), transmittance, inscatter and object (X.R, X.G, X.B), hit (0 sky, 1 terrain, 2 ground sphere).
+struct AovSet {
+  bool depth = false;
+  bool transmittance = false;
+  bool inscatter = false;
+  bool object = false;
+  bool hit = false;
+  bool any() const { return depth || transmittance || inscatter || object || hit; }
+  bool operator==(const AovSet&) const = default;
+};
+// "depth, transmittance, inscatter, object, hit, or all"
+inline constexpr const char* kAovNames = "depth, transmittance, inscatter, object, hit, or all";
+// One element of an AOV list (output.aovs, --aovs): adds it to `aovs` ("all": every layer), or
+// says what is wrong (not an AOV, or one already in the list).
+std::optional<std::string> add_aov(std::string_view name, AovSet& aovs);
+
 // `--frames A:B` against a sequence of `frame_count` frames: A must be a frame of the sequence
 // (otherwise nothing would be rendered, silently); B beyond the end stops at the last frame.
 std::optional<std::string> frame_range_problem(int first, int last, int frame_count);
@@ -65,6 +83,8 @@ void check_option_range(std::string_view option, int value, int min, int max, st
 // The command-line forms. Each throws an InputError naming the option and what was expected.
 // "exr,png", "png,exr", "exr", "png" or "none" (no images: only the logs, for timing).
 ImageFormats parse_formats_option(std::string_view text);
+// A comma-separated list of AOV names (add_aov), or "none" (no layers: overrides the scene's list).
+AovSet parse_aovs_option(std::string_view text);
 // "A:B" with 0 <= A < B: frames A to B-1.
 std::pair<int, int> parse_frames_option(std::string_view text);
 // "I/N" with 0 <= I < N.

@@ -9,6 +9,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/atmosphere/atmosphere_parameters.h"
+#include "core/scene/limits.h"
 #include "core/sky/perez_lut/altitude_interpolation.h"
 #include "core/terrain/heightfield.h"
 
@@ -22,6 +23,7 @@ struct OutputSettings {
   int height = 720;
   std::string exr_compression = "piz";  // docs/spec/dependencies.md: 90 ms at 1080p against 165 ms for zip
   int png_compression_level = 1;        // docs/spec/dependencies.md: level 1 + SUB filter 72 ms against 560 ms
+  AovSet aovs;  // EXR layers beside the beauty (none by default: the beauty alone, R,G,B)
 };
 
 struct CameraSettings {

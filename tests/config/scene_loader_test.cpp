@@ -50,6 +50,8 @@ TEST(SceneLoader, ReferenceFileStatesTheDefaults) {
   EXPECT_EQ(s.output.height, d.output.height);
   EXPECT_EQ(s.output.exr_compression, d.output.exr_compression);
   EXPECT_EQ(s.output.png_compression_level, d.output.png_compression_level);
+  EXPECT_EQ(s.output.aovs, d.output.aovs);
+  EXPECT_FALSE(s.output.aovs.any());
   EXPECT_EQ(s.camera.vertical_fov_deg, d.camera.vertical_fov_deg);
   EXPECT_EQ(s.flight.fps, d.flight.fps);
   EXPECT_EQ(s.sun.keyframes[0].zenith_deg, SunKeyframe{}.zenith_deg);

@@ -24,3 +24,7 @@ skyrender_add_gtest(hard_cases_tests SOURCES hard_cases_test.cpp LIBS sr_pipelin
                     DEFINITIONS SKYRENDER_HARD_CASES_SLOW=0)
 skyrender_add_gtest(hard_cases_slow_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky LABELS slow
                     DEFINITIONS SKYRENDER_HARD_CASES_SLOW=1)
+
+# EXR AOV layers (--aovs): the executable's files against a FrameRenderer's ray cast of the frame.
+skyrender_add_gtest(aov_tests SOURCES aov_test.cpp LIBS sr_pipeline_test_support sr_render OpenImageIO::OpenImageIO)
+add_dependencies(aov_tests skyrender)

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include <unistd.h>
@@ -201,6 +203,150 @@ TEST(RenderSequence, ResumeRerendersATruncatedFrame) {
   EXPECT_EQ(r.frames_skipped, 2);
   EXPECT_EQ(slurp(frame), complete);
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace skyrender
+
+namespace skyrender {
+namespace {
+
+// The AOV layers (FrameAovs) of one frame that sees the three kinds of hit: from 10 km south of the
+// 100 km terrain patch, the steep rays meet the ground sphere before the patch, the shallow ones
+// the terrain, the upper ones the sky.
+struct AovFrame {
+  FbmSettings fbm;
+  Heightfield terrain;
+  std::unique_ptr<TerrainTracer> tracer;
+  Atmosphere atmosphere{AtmosphereParameters{}};
+  Lighting lighting;
+  FrameSetup setup;
+  AovFrame()
+      : fbm([] {
+          FbmSettings f;
+          f.samples = 129;
+          f.size_m = 100e3;
+          return f;
+        }()),
+        terrain(make_fbm_heightfield(fbm)),
+        tracer(TerrainTracer::create(terrain)),
+        lighting([this](double r, double mu) { return atmosphere.transmittance_to_top(r, mu); },
+                 [](double, double) { return Spectrum(0.0); }) {
+    setup.pose = from_angles(earth::map_to_world(0, -60e3, 3500), 0.0, -4.0, 0.0);
+    setup.vertical_fov_deg = 50;
+    setup.sun_world = SunDirection{60.0, 200.0}.world();
+    setup.conditions.observer_altitude_m = 3500;
+    setup.conditions.sun_zenith_rad = 60.0 * 3.14159265358979 / 180.0;
+  }
+};
+
+class AovLayers : public testing::TestWithParam<const char*> {};
+
+TEST_P(AovLayers, HoldTheBeautysTermsDepthAndHitKind) {
+  AovFrame f;
+  constexpr int kW = 64, kH = 36;
+  FrameRenderer renderer(kW, kH, &f.terrain, f.tracer.get(), f.lighting, true, Rgb(0.1f));
+  ModelBuildOptions build;
+  auto model = make_model(GetParam(), build);
+
+  FrameImage plain;
+  renderer.render(f.setup, *model, plain);
+  EXPECT_FALSE(plain.aovs.any()) << "layers allocated without being asked for";
+
+  FrameImage image(kW, kH);
+  image.allocate_aovs(true, true, true, true, true);
+  const FrameTimes times = renderer.render(f.setup, *model, image);
+  EXPECT_EQ(times.nonfinite_pixels, 0u);
+  // The layers change nothing of the beauty.
+  ASSERT_EQ(image.pixels.size(), plain.pixels.size());
+  for (std::size_t p = 0; p < plain.pixels.size(); ++p) ASSERT_TRUE(image.pixels[p] == plain.pixels[p]) << p;
+
+  const FrameAovs& a = image.aovs;
+  const std::size_t n = static_cast<std::size_t>(kW) * kH;
+  ASSERT_EQ(a.depth_m.size(), n);
+  ASSERT_EQ(a.hit.size(), n);
+  int count[3] = {0, 0, 0};
+  float max_haze = 0.0f;  // 1 - transmittance (green) over the objects
+  int lit = 0;            // objects with a radiance of their own (the others are in shadow)
+  for (std::size_t p = 0; p < n; ++p) {
+    const HitKind kind = renderer.hit_kinds()[p];
+    ++count[static_cast<int>(kind)];
+    EXPECT_EQ(a.hit[p], static_cast<std::uint8_t>(kind)) << p;
+    const Rgb sum = a.object[p] * a.transmittance[p] + a.inscatter[p];
+    for (int c = 0; c < 3; ++c) {
+      const float b = c == 0 ? image.pixels[p].r : (c == 1 ? image.pixels[p].g : image.pixels[p].b);
+      const float s = c == 0 ? sum.r : (c == 1 ? sum.g : sum.b);
+      ASSERT_NEAR(s, b, 1e-6f * std::abs(b) + 1e-30f) << "pixel " << p << " channel " << c;
+    }
+    if (kind == HitKind::kSky) {
+      EXPECT_EQ(a.depth_m[p], std::numeric_limits<float>::infinity()) << p;
+      EXPECT_TRUE(a.object[p] == Rgb(0.0f) && a.transmittance[p] == Rgb(0.0f)) << p;
+      EXPECT_TRUE(a.inscatter[p] == image.pixels[p]) << p;
+    } else {
+      EXPECT_EQ(a.depth_m[p], renderer.hit_distances_m()[p]) << p;
+      EXPECT_GT(a.depth_m[p], 0.0f) << p;
+      EXPECT_TRUE(is_finite(a.object[p]) && is_finite(a.transmittance[p]) && is_finite(a.inscatter[p])) << p;
+      if (luminance(a.object[p]) > 0.0f) ++lit;
+      EXPECT_GE(a.transmittance[p].g, 0.0f);
+      EXPECT_LE(a.transmittance[p].g, 1.0f);
+      max_haze = std::max(max_haze, 1.0f - a.transmittance[p].g);
+    }
+  }
+  EXPECT_GT(count[0], 50);
+  EXPECT_GT(count[1], 50) << "no terrain in the frame";
+  EXPECT_GT(count[2], 50) << "no ground sphere in the frame";
+  EXPECT_GT(lit, 100) << "the object layer is black";
+  if (std::string(GetParam()) == "none") {
+    EXPECT_EQ(max_haze, 0.0f) << "no atmosphere: transmittance 1";
+  } else {
+    EXPECT_GT(max_haze, 0.05f) << "tens of kilometres of air must dim the terrain";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, AovLayers, testing::Values("none", "hoffman-preetham", "thesis"),
+                         [](const testing::TestParamInfo<const char*>& info) {
+                           std::string s = info.param;
+                           for (char& c : s)
+                             if (c == '-') c = '_';
+                           return s;
+                         });
+
+TEST(AovLayers, OnlyTheLayersAskedForAreAllocatedAndFilled) {
+  AovFrame f;
+  FrameRenderer renderer(64, 36, &f.terrain, f.tracer.get(), f.lighting, true, Rgb(0.1f));
+  ModelBuildOptions build;
+  auto model = make_model("hoffman-preetham", build);
+  FrameImage image(64, 36);
+  image.allocate_aovs(true, false, false, false, true);
+  renderer.render(f.setup, *model, image);
+  EXPECT_EQ(image.aovs.depth_m.size(), 64u * 36u);
+  EXPECT_EQ(image.aovs.hit.size(), 64u * 36u);
+  EXPECT_TRUE(image.aovs.transmittance.empty());
+  EXPECT_TRUE(image.aovs.inscatter.empty());
+  EXPECT_TRUE(image.aovs.object.empty());
+  EXPECT_EQ(image.aovs.hit, std::vector<std::uint8_t>(reinterpret_cast<const std::uint8_t*>(renderer.hit_kinds().data()),
+                                                      reinterpret_cast<const std::uint8_t*>(renderer.hit_kinds().data()) + 64 * 36));
+}
+
+// The layers' bytes in the file do not depend on the thread count either.
+TEST(RenderSequence, AovBytesDoNotDependOnThreads) {
+  Scene scene = parse_scene(kTinyScene, "tiny.yaml");
+  scene.output.aovs = AovSet{true, true, true, true, true};
+  scene.output.write_png = false;
+  std::vector<fs::path> dirs;
+  for (int threads : {1, 2}) {
+    const fs::path dir = fresh_dir("aovdet" + std::to_string(threads));
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    SequenceOptions o;
+    o.out_dir = dir.string();
+    o.frames = std::make_pair(1, 2);
+    render_sequence(scene, o);
+    dirs.push_back(dir);
+  }
+  const std::string a = slurp(dirs[0] / frame_file_name(1, "exr"));
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, slurp(dirs[1] / frame_file_name(1, "exr")));
+  for (const auto& d : dirs) fs::remove_all(d);
 }
 
 }  // namespace
