@@ -13,6 +13,8 @@
 #include <set>
 
 #include "core/atmosphere/atmosphere.h"
+#include "core/common/earth.h"
+#include "core/scene/camera.h"
 #include "core/config/scene_loader.h"
 #include "core/render/frame_plan.h"
 #include "core/render/frame_renderer.h"
@@ -152,6 +154,41 @@ INSTANTIATE_TEST_SUITE_P(Models, AovFile, testing::Values("none", "hoffman-preet
     if (c == '-') c = '_';
   return s;
 });
+
+// Without terrain, looking down: every pixel meets the ground sphere, and Z is the analytic
+// distance along the pixel's ray to it (the renderer's directions are float: 1e-4 relative).
+TEST(AovFile, DepthIsTheDistanceToTheGroundSphere) {
+  TempDir dir("aov_sphere");
+  const std::string scene = dir / "scene.yaml";
+  write_text(scene, R"(output: {width: 64, height: 36, formats: [exr]}
+camera: {vertical_fov_deg: 40}
+flight:
+  keyframes:
+    - {time_s: 0, position_m: [0, 0, 2000], heading_deg: 30, pitch_deg: -35}
+terrain: {type: none}
+)");
+  const CommandResult r = run_skyrender({"render", scene, "--out", dir / "out", "--model", "none", "--aovs", "depth,hit"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Exr e = read_exr(fs::path(dir / "out") / "frame_00000.exr");
+  EXPECT_EQ(channel_names(e.spec), (std::set<std::string>{"R", "G", "B", "Z", "hit"}));
+  const Scene s = load_scene(scene);
+  const FlightPath flight(s.flight, s.sun);
+  const PinholeCamera camera(flight.pose(0.0), s.camera.vertical_fov_deg, 64, 36);
+  const glm::dvec3 origin = camera.pose().position_world;
+  const double r_m = glm::length(origin - earth::centre());
+  double max_rel = 0.0;
+  for (int y = 0; y < 36; ++y) {
+    for (int x = 0; x < 64; ++x) {
+      const std::size_t i = static_cast<std::size_t>(y) * 64 + x;
+      const glm::dvec3 d = camera.direction(x + 0.5, y + 0.5);
+      const double expected_m = earth::distance_to_ground_m(r_m, glm::dot(d, earth::up(origin)));
+      ASSERT_GT(expected_m, 2000.0) << i;
+      EXPECT_EQ(e.at(i, "hit"), 2.0f) << i;
+      max_rel = std::max(max_rel, std::abs(e.at(i, "Z") - expected_m) / expected_m);
+    }
+  }
+  EXPECT_LT(max_rel, 1e-4);
+}
 
 TEST(AovFile, AllIsEveryLayerAndTheSceneKeyAsksLikeTheOption) {
   TempDir dir("aov_all");
