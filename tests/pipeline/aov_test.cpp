@@ -88,6 +88,11 @@ const std::set<std::string> kAllChannels = {"R", "G", "B", "Z", "transmittance.R
 class AovFile : public testing::TestWithParam<const char*> {};
 
 TEST_P(AovFile, LayersComposeToTheBeautyWithTheRenderersDepthAndHits) {
+#ifdef SKYRENDER_SANITIZED
+  // The reference's full-resolution tables take minutes under the sanitizers (golden_test.cpp):
+  // the Release suite runs this case; with the shared cache of the goldens it costs seconds.
+  if (std::string(GetParam()) == "reference") GTEST_SKIP() << "reference: checked by the Release suite";
+#endif
   TempDir dir(std::string("aov_") + GetParam());
   const std::string scene = dir / "scene.yaml";
   write_text(scene, kScene);
@@ -148,7 +153,7 @@ TEST_P(AovFile, LayersComposeToTheBeautyWithTheRenderersDepthAndHits) {
   else EXPECT_GT(max_haze, 0.05f) << "tens of kilometres of air must dim the terrain";
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, AovFile, testing::Values("none", "hoffman-preetham", "thesis"), [](const testing::TestParamInfo<const char*>& info) {
+INSTANTIATE_TEST_SUITE_P(Models, AovFile, testing::Values("none", "hoffman-preetham", "thesis", "reference"), [](const testing::TestParamInfo<const char*>& info) {
   std::string s = info.param;
   for (char& c : s)
     if (c == '-') c = '_';
