@@ -1,10 +1,12 @@
 #include "core/output/image_writers.h"
 
 #include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/half.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
-#include <functional>
+#include <cstdint>
+#include <cstring>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -47,8 +49,6 @@ void write_with_oiio(const std::string& path, const OIIO::ImageSpec& spec, OIIO:
   file.commit();
 }
 
-float component(const Rgb& c, int i) { return i == 0 ? c.r : (i == 1 ? c.g : c.b); }
-
 constexpr float kHalfMax = 65504.0f;
 
 }  // namespace
@@ -81,48 +81,86 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
   // and Blender see them as layers; half float like the beauty, except Z in float32 (half stops at
   // 65504 m, and a view along the ground sees farther). Radiance layers in the beauty's kcd m^-2,
   // clamped like it.
+  // The pixels go to OIIO in the file's own packed layout (half, except Z's float32): its
+  // conversion of a float buffer to per-channel formats costs ~0.5 s a 1280x720 frame.
   const FrameAovs& a = image.aovs;
   const std::size_t n = image.pixels.size();
   struct Channel {
     std::string name;
-    OIIO::TypeDesc type;
-    std::function<float(std::size_t)> value;
-  };
-  const auto radiance = [&](const std::vector<Rgb>& v, int c) {
-    return [&v, c](std::size_t i) { return std::min(component(v[i], c) / kExrUnit_cd_m2, kHalfMax); };
+    const Rgb* rgb = nullptr;            // component `component` of rgb[i]; or
+    int component = 0;
+    const float* depth_m = nullptr;      // depth_m[i]; or
+    const std::uint8_t* hit = nullptr;   // hit[i]
+    bool radiance = false;               // cd m^-2 -> kcd m^-2 (as the beauty alone), clamped to half's range
+    bool float32 = false;
   };
   std::vector<Channel> channels;
-  for (int c = 0; c < 3; ++c) channels.push_back({std::string(1, "RGB"[c]), OIIO::TypeDesc::HALF, radiance(image.pixels, c)});
-  if (!a.depth_m.empty()) channels.push_back({"Z", OIIO::TypeDesc::FLOAT, [&](std::size_t i) { return a.depth_m[i]; }});
-  const auto layer = [&](const std::string& name, const std::vector<Rgb>& v, bool is_radiance) {
+  const auto rgb_layer = [&](const std::string& prefix, const std::vector<Rgb>& v, bool radiance) {
     if (v.empty()) return;
     for (int c = 0; c < 3; ++c) {
-      if (is_radiance) channels.push_back({name + "." + "RGB"[c], OIIO::TypeDesc::HALF, radiance(v, c)});
-      else channels.push_back({name + "." + "RGB"[c], OIIO::TypeDesc::HALF, [&v, c](std::size_t i) { return component(v[i], c); }});
+      Channel ch;
+      ch.name = prefix + std::string(1, "RGB"[c]);
+      ch.rgb = v.data();
+      ch.component = c;
+      ch.radiance = radiance;
+      channels.push_back(ch);
     }
   };
-  layer("transmittance", a.transmittance, false);
-  layer("inscatter", a.inscatter, true);
-  layer("object", a.object, true);
-  if (!a.hit.empty()) channels.push_back({"hit", OIIO::TypeDesc::HALF, [&](std::size_t i) { return static_cast<float>(a.hit[i]); }});
+  rgb_layer("", image.pixels, true);
+  if (!a.depth_m.empty()) {
+    Channel z;
+    z.name = "Z";
+    z.depth_m = a.depth_m.data();
+    z.float32 = true;
+    channels.push_back(z);
+  }
+  rgb_layer("transmittance.", a.transmittance, false);
+  rgb_layer("inscatter.", a.inscatter, true);
+  rgb_layer("object.", a.object, true);
+  if (!a.hit.empty()) {
+    Channel h;
+    h.name = "hit";
+    h.hit = a.hit.data();
+    channels.push_back(h);
+  }
 
   spec.nchannels = static_cast<int>(channels.size());
   spec.channelnames.clear();
   spec.channelformats.clear();
+  std::size_t pixel_bytes = 0;
   for (std::size_t c = 0; c < channels.size(); ++c) {
     spec.channelnames.push_back(channels[c].name);
-    spec.channelformats.push_back(channels[c].type);
+    spec.channelformats.push_back(channels[c].float32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
     if (channels[c].name == "Z") spec.z_channel = static_cast<int>(c);
+    pixel_bytes += channels[c].float32 ? 4 : 2;
   }
   spec.attribute("skyrender:aov_identity", "R,G,B = object * transmittance + inscatter on every pixel; sky: object 0, transmittance 0, "
                                            "inscatter the sky radiance");
   if (!a.depth_m.empty()) spec.attribute("skyrender:aov_Z", "m along the view ray to the hit, float32; +inf for sky");
   if (!a.hit.empty()) spec.attribute("skyrender:aov_hit", "0 sky, 1 terrain, 2 ground sphere");
-  const std::size_t nc = channels.size();
-  std::vector<float> values(n * nc);
-  for (std::size_t c = 0; c < nc; ++c)
-    for (std::size_t i = 0; i < n; ++i) values[i * nc + c] = channels[c].value(i);
-  write_with_oiio(path, spec, OIIO::TypeDesc::FLOAT, values.data());
+  std::vector<unsigned char> packed(n * pixel_bytes);
+  std::size_t offset = 0;
+  for (const Channel& ch : channels) {
+    unsigned char* out = packed.data() + offset;
+    for (std::size_t i = 0; i < n; ++i, out += pixel_bytes) {
+      if (ch.depth_m) {
+        std::memcpy(out, &ch.depth_m[i], 4);
+        continue;
+      }
+      float v = 0.0f;
+      if (ch.hit) {
+        v = static_cast<float>(ch.hit[i]);
+      } else {
+        const Rgb& p = ch.rgb[i];
+        v = ch.component == 0 ? p.r : (ch.component == 1 ? p.g : p.b);
+        if (ch.radiance) v = std::min(v / kExrUnit_cd_m2, kHalfMax);
+      }
+      const std::uint16_t bits = Imath::half(v).bits();
+      std::memcpy(out, &bits, 2);
+    }
+    offset += ch.float32 ? 4 : 2;
+  }
+  write_with_oiio(path, spec, OIIO::TypeDesc::UNKNOWN, packed.data());
 }
 
 void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb8, const Metadata& metadata,
