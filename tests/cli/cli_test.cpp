@@ -63,7 +63,9 @@ TEST(Cli, VersionAndHelp) {
     ASSERT_NE(at, std::string::npos) << opt << " missing from: " << h.output;
     const std::string line = h.output.substr(at, h.output.find('\n', at) - at);
     EXPECT_GT(line.size(), std::string(opt).size() + 30) << "no help text: " << line;
-    if (std::string(opt) != "--resume") EXPECT_NE(line.find("default"), std::string::npos) << "no default: " << line;
+    if (std::string(opt) != "--resume") {
+      EXPECT_NE(line.find("default"), std::string::npos) << "no default: " << line;
+    }
   }
   EXPECT_NE(h.output.find("nothing is skipped"), std::string::npos) << "--resume with --formats none";
 }

@@ -176,7 +176,9 @@ TEST(SceneLoader, OverridesAndSceneKeysShareTheirLimits) {
       const bool option_ok = option_msg == "(no error)";
       EXPECT_EQ(scene_ok, option_ok) << l.option << " " << v << ": scene: " << error_of(yaml) << "; option: " << option_msg;
       EXPECT_EQ(option_ok, v >= l.min && v <= l.max) << l.option << " " << v;
-      if (!option_ok) EXPECT_EQ(option_msg.rfind(l.option + " ", 0), 0u) << "names the option: " << option_msg;
+      if (!option_ok) {
+        EXPECT_EQ(option_msg.rfind(l.option + " ", 0), 0u) << "names the option: " << option_msg;
+      }
     }
   }
   // The whole frame: the same check, and the same words, for the keys and the options.
