@@ -48,6 +48,7 @@
 #include "core/sky/analytic/exponential_optical_depth.h"
 #include "core/sky/analytic/beer_lambert.h"
 #include "core/sky/analytic/phase_functions.h"
+#include "core/sky/analytic/preetham_aerial_perspective.h"
 #include "core/sky/analytic/preetham_sky.h"
 #include "core/sky/analytic/preetham_sunlight.h"
 #include "core/sky/analytic/rgb_wavelengths.h"
@@ -109,26 +110,17 @@ class PreethamModel final : public AtmosphereModel {
     F0_y_ = perez_F(perez_.y, 1.0, ts, std::cos(ts));
     sun_dir_ = {std::sin(ts), 0.0, std::cos(ts)};
 
-    const double h0_m = std::max(0.0, c.observer_altitude_m);
-    observer_radius_m_ = params_.ground_radius_m + h0_m;
-    mu_horizon_ = earth::mu_horizon(observer_radius_m_);
-    density_R_at_observer_ = std::exp(-h0_m / params_.rayleigh_scale_height_m);
-    density_M_at_observer_ = std::exp(-h0_m / params_.aerosol_scale_height_m);
-
-    const ChannelValues& e0 = extraterrestrial_irradiance_at_rgb_W_m2_nm();
-    const ChannelValues& k = rgb_per_spectral_unit();
-    for (std::size_t i = 0; i < kRgbChannels; ++i) {
-      const double lambda_nm = kRgbWavelengths_nm[i];
-      beta_R_per_m_[i] = rayleigh_beta_from_refractive_index_per_m(lambda_nm);
-      beta_M_per_m_[i] = mie_beta_from_turbidity_per_m(T, lambda_nm);
-      sun_rgb_[i] = k[i] * e0[i] * preetham_sun_transmittance(T, c.sun_zenith_rad, lambda_nm);
-    }
+    // The aerial perspective and the sun at the ground (preetham_aerial_perspective.h), with the
+    // sky's clamped turbidity; its sun zenith clamp to 90 deg changes nothing the model answers
+    // (it refuses a sun below the horizon).
+    aerial_.prepare(params_, T, c.sun_zenith_rad, c.observer_altitude_m);
+    const ChannelValues& sun_rgb = aerial_.sun_rgb();
 
     // Ground irradiance: direct sun E cos(theta_s) plus the Perez sky, E_sky = int L cos(theta) dOmega
     // over the upper hemisphere (midpoint rule, 32 x 64; symmetric in azimuth about the sun).
     ChannelValues E_ground{};
     const double cos_s = std::max(0.0, std::cos(c.sun_zenith_rad));
-    for (std::size_t i = 0; i < kRgbChannels; ++i) E_ground[i] = sun_rgb_[i] * cos_s;
+    for (std::size_t i = 0; i < kRgbChannels; ++i) E_ground[i] = sun_rgb[i] * cos_s;
     constexpr int kTheta = 32, kPhi = 64;
     const double dtheta = 0.5 * kPi / kTheta, dphi = kPi / kPhi;
     for (int a = 0; a < kTheta; ++a) {
@@ -154,21 +146,12 @@ class PreethamModel final : public AtmosphereModel {
       const Rgb column = to_linear_srgb(Xyz{j == 0 ? 1.0 : 0.0, j == 1 ? 1.0 : 0.0, j == 2 ? 1.0 : 0.0});
       for (int c = 0; c < 3; ++c) xyz_to_rgb_[c][j] = column[c];
     }
-    for (std::size_t i = 0; i < kRgbChannels; ++i) {
-      beta_R_f_[i] = static_cast<float>(beta_R_per_m_[i]);
-      beta_M_f_[i] = static_cast<float>(beta_M_per_m_[i]);
-      sun_f_[i] = static_cast<float>(sun_rgb_[i]);
-    }
-    density_R_f_ = static_cast<float>(density_R_at_observer_);
-    density_M_f_ = static_cast<float>(density_M_at_observer_);
-    inv_H_R_f_ = static_cast<float>(1.0 / params_.rayleigh_scale_height_m);
-    inv_H_M_f_ = static_cast<float>(1.0 / params_.aerosol_scale_height_m);
     return true;
   }
 
   Rgb sky_radiance(const glm::dvec3& view) const override {
-    if (view.z >= mu_horizon_) return perez_sky(view);
-    const double d_m = distance_to_ground_m(view.z);
+    if (view.z >= aerial_.mu_horizon()) return perez_sky(view);
+    const double d_m = aerial_.distance_to_ground_m(view.z);
     const SegmentLight seg = segment(view, d_m);
     const Rgb ground{static_cast<float>(ground_rgb_[0]), static_cast<float>(ground_rgb_[1]),
                      static_cast<float>(ground_rgb_[2])};
@@ -176,7 +159,8 @@ class PreethamModel final : public AtmosphereModel {
   }
 
   void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override {
-    const FloatV mu_h(static_cast<float>(mu_horizon_));
+    const double mu_horizon = aerial_.mu_horizon();
+    const FloatV mu_h(static_cast<float>(mu_horizon));
     for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
       const FloatV x = FloatV::load(views.x + i), z = FloatV::load(views.z + i);
       perez_sky(x, z, radiance.r + i, radiance.g + i, radiance.b + i);
@@ -185,57 +169,18 @@ class PreethamModel final : public AtmosphereModel {
       const FloatV below = z < mu_h;
       if (!any(below)) continue;
       for (int k = 0; k < FloatV::kLanes; ++k)
-        if (views.z[i + k] < static_cast<float>(mu_horizon_))
+        if (views.z[i + k] < static_cast<float>(mu_horizon))
           radiance.set(i + k, sky_radiance(glm::dvec3(views.x[i + k], views.y[i + k], views.z[i + k])));
     }
   }
 
+  // The paper's aerial perspective (flat-Earth exponential paths from the observer's altitude),
+  // shared with the ground-observer sky models: preetham_aerial_perspective.h.
   void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override {
-    const FloatV zero(0.0f);
-    for (int i = 0; i < views.padded_count(); i += FloatV::kLanes) {
-      const FloatV x = FloatV::load(views.x + i), z = FloatV::load(views.z + i);
-      const FloatV s = min(max(FloatV::load(views.length_m + i), zero), FloatV(1e7f));
-      // segment()'s flat-Earth paths (finite: exponential_path_factor is bounded).
-      const FloatV climb = s * z;
-      const FloatV sR = s * FloatV(density_R_f_) * exponential_path_factor(climb * FloatV(inv_H_R_f_));
-      const FloatV sM = s * FloatV(density_M_f_) * exponential_path_factor(climb * FloatV(inv_H_M_f_));
-      const FloatV cos_t = x * FloatV(static_cast<float>(sun_dir_.x)) + z * FloatV(static_cast<float>(sun_dir_.z));
-      const FloatV pR = rayleigh_phase_per_sr(cos_t);
-      const FloatV pM = henyey_greenstein_phase_per_sr(cos_t, static_cast<float>(params_.aerosol_g));
-      float* t_out[3] = {transmittance.r + i, transmittance.g + i, transmittance.b + i};
-      float* s_out[3] = {inscatter.r + i, inscatter.g + i, inscatter.b + i};
-      for (std::size_t c = 0; c < kRgbChannels; ++c) {
-        const FloatV tau_R = FloatV(beta_R_f_[c]) * sR, tau_M = FloatV(beta_M_f_[c]) * sM;
-        const FloatV tau = tau_R + tau_M;
-        const ExtinctionLanes<FloatV> e = fast_beer_lambert(tau);
-        const FloatV positive = tau > zero;
-        e.transmittance.store(t_out[c]);
-        select(positive, (tau_R * pR + tau_M * pM) / select(positive, tau, FloatV(1.0f)) * FloatV(sun_f_[c]) * e.scattered, zero)
-            .store(s_out[c]);
-      }
-    }
+    aerial_.segment_batch(views, transmittance, inscatter);
   }
 
-  SegmentLight segment(const glm::dvec3& view, double length_m) const override {
-    // Clamped to [0, 10 000 km] (NaN maps to 0): an infinite length would make s * 0 below.
-    const double s_m = std::min(std::max(0.0, length_m), 1e7);
-    // Flat-Earth exponential-density paths from the observer's altitude (the paper's integrals).
-    const double climb_m = s_m * view.z;
-    const double sR = s_m * density_R_at_observer_ * exponential_path_factor(climb_m / params_.rayleigh_scale_height_m);
-    const double sM = s_m * density_M_at_observer_ * exponential_path_factor(climb_m / params_.aerosol_scale_height_m);
-    const double cos_t = glm::dot(view, sun_dir_);
-    const double pR = rayleigh_phase_per_sr(cos_t);
-    const double pM = henyey_greenstein_phase_per_sr(cos_t, params_.aerosol_g);
-    ChannelValues fex{}, lin{};
-    for (std::size_t i = 0; i < kRgbChannels; ++i) {
-      const double tau_R = beta_R_per_m_[i] * sR, tau_M = beta_M_per_m_[i] * sM;
-      const double tau = tau_R + tau_M;
-      const Extinction e = beer_lambert(tau);
-      fex[i] = e.transmittance;
-      lin[i] = tau > 0.0 ? (tau_R * pR + tau_M * pM) / tau * sun_rgb_[i] * e.scattered : 0.0;
-    }
-    return SegmentLight{channels_as_rgb(fex), channels_as_rgb(lin)};
-  }
+  SegmentLight segment(const glm::dvec3& view, double length_m) const override { return aerial_.segment(view, length_m); }
 
  private:
   // perez_sky() on the lanes of FloatV in float (views with sun-frame x and z), written to r, g, b.
@@ -270,12 +215,7 @@ class PreethamModel final : public AtmosphereModel {
     return Rgb{std::max(0.0f, rgb.r), std::max(0.0f, rgb.g), std::max(0.0f, rgb.b)};
   }
 
-  double distance_to_ground_m(double mu) const {
-    const double r = observer_radius_m_, R = params_.ground_radius_m;
-    const double disc = r * r * (mu * mu - 1.0) + R * R;
-    if (disc < 0.0) return std::max(0.0, -r * mu);
-    return std::max(0.0, -r * mu - std::sqrt(disc));
-  }
+
 
   AtmosphereParameters params_;
   bool prepared_ = false;
@@ -284,9 +224,8 @@ class PreethamModel final : public AtmosphereModel {
   double zenith_Y_cd_m2_ = 0.0, zenith_x_ = 0.0, zenith_y_ = 0.0;
   double F0_Y_ = 1.0, F0_x_ = 1.0, F0_y_ = 1.0;
   glm::dvec3 sun_dir_{0.0, 0.0, 1.0};
-  double observer_radius_m_ = earth::kGroundRadius_m, mu_horizon_ = 0.0;
-  double density_R_at_observer_ = 1.0, density_M_at_observer_ = 1.0;
-  ChannelValues beta_R_per_m_{}, beta_M_per_m_{}, sun_rgb_{}, ground_rgb_{};
+  PreethamAerialPerspective aerial_;
+  ChannelValues ground_rgb_{};
   // The batch path's per-frame constants (prepare). A Perez function with its normalisation
   // V_zenith / F(0, theta_s) folded into the first factor: V = (P + Q exp(B / cos theta))
   // (1 + C exp(D gamma) + E cos^2 gamma), P = V_zenith / F0, Q = A P.
@@ -295,8 +234,6 @@ class PreethamModel final : public AtmosphereModel {
   };
   PerezF perez_Y_{}, perez_x_{}, perez_y_{};
   float xyz_to_rgb_[3][3]{};
-  float beta_R_f_[kRgbChannels]{}, beta_M_f_[kRgbChannels]{}, sun_f_[kRgbChannels]{};
-  float density_R_f_ = 1.0f, density_M_f_ = 1.0f, inv_H_R_f_ = 0.0f, inv_H_M_f_ = 0.0f;
 };
 
 }  // namespace
