@@ -3,13 +3,20 @@
 //     turbidities re-baked bit for bit;
 //   * its fits converged and their residuals are below the bounds the docs state;
 //   * the thesis sky against the reference at the layer altitudes and between them, for both
-//     altitude interpolations, and between LUT cells (turbidity and sun zenith off the grid).
+//     altitude interpolations, and between LUT cells (turbidity and sun zenith off the grid);
+//   * the shipped LUT's sky at 0..30 km, at its layers and between them, within the bounds
+//     docs/thesis-model.md states ("Layers").
 // The tables printed here are the figures of docs/thesis-model.md.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/common/atomic_file.h"
@@ -107,6 +114,168 @@ Errors compare(ThesisModel& thesis, AtmosphereModel& reference, const SkyConditi
   e.median = rel[rel.size() / 2];
   e.p95 = rel[rel.size() * 95 / 100];
   return e;
+}
+
+// ---- The shipped LUT at and between its layers (docs/thesis-model.md, "Layers") ----
+//
+// The cases: the thesis's five layers 0, 6, 12, 20, 30 km and 3, 10, 16, 25 km between them (13
+// cases, some altitudes twice), sun zeniths spread over 30..60 deg and turbidities over 2..6:
+//   T = 2:   0 km / 30 deg, 10 km / 60 deg, 25 km / 45 deg
+//   T = 3:   3 km / 45 deg, 12 km / 50 deg, 30 km / 35 deg
+//   T = 4.5: 3 km / 55 deg, 6 km / 40 deg, 16 km / 30 deg, 20 km / 60 deg
+//   T = 6:   0 km / 60 deg, 10 km / 35 deg, 25 km / 55 deg
+// plus one case at the middle of every interval between two of the LUT's layers (where linear
+// interpolation is furthest from both layers), turbidity and sun zenith cycling through
+// (2, 30), (3, 40), (4.5, 50), (6, 60) deg; so a LUT is measured between all its layers, whatever
+// they are. Views: true zenith 0..70 deg by 5, azimuth 0..345 deg by 15 (from the sun's
+// vertical), more than 5 deg from the sun; the model's sky as rendered (sky_radiance: the texture,
+// RGB back to luminance) against the reference sky source's spectrum at the same conditions.
+struct LayerCase {
+  double altitude_km, sun_zenith_deg, turbidity;
+};
+
+const LayerCase kLayerCases[] = {
+    {0, 30, 2},  {10, 60, 2}, {25, 45, 2},   {3, 45, 3},   {12, 50, 3},   {30, 35, 3}, {3, 55, 4.5},
+    {6, 40, 4.5}, {16, 30, 4.5}, {20, 60, 4.5}, {0, 60, 6}, {10, 35, 6}, {25, 55, 6},
+};
+
+struct Quantiles {
+  double median = 0, p95 = 0;
+  std::size_t n = 0;
+};
+Quantiles quantiles(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  if (v.empty()) return {};
+  return {v[v.size() / 2], v[v.size() * 95 / 100], v.size()};
+}
+
+// Relative luminance errors |Y / Y_ref - 1| of one case's views.
+std::vector<double> layer_case_errors(ThesisModel& thesis, AtmosphereModel& reference, const SkyConditions& c) {
+  thesis.prepare(c);
+  reference.prepare(c);
+  std::vector<double> rel;
+  for (double zenith_deg = 0.0; zenith_deg <= 70.01; zenith_deg += 5.0)
+    for (double az_deg = 0.0; az_deg < 359.99; az_deg += 15.0) {
+      if (zenith_deg == 0.0 && az_deg > 0.0) continue;  // the zenith once
+      const glm::dvec3 v = to_sun_frame({zenith_deg * kDeg, az_deg * kDeg});
+      if (angle_to_sun_rad(v, c.sun_zenith_rad) <= 5.0 * kDeg) continue;
+      const double y_ref = to_Yxy(spectrum_to_xyz(*reference.sky_spectrum(v))).Y;
+      const double y = to_Yxy(to_xyz(thesis.sky_radiance(v))).Y;
+      rel.push_back(std::abs(y / y_ref - 1.0));
+    }
+  return rel;
+}
+
+struct LayerErrors {
+  Quantiles overall, at_layers, between_layers, fixed_cases;  // fixed_cases: the 13 of kLayerCases
+  std::map<double, Quantiles> by_altitude_km;  // each altitude's cases pooled
+};
+
+// One reference source per turbidity (its tables take seconds), kept for every LUT measured.
+AtmosphereModel* layer_reference(double turbidity) {
+  static std::map<double, std::unique_ptr<AtmosphereModel>> sources;
+  std::unique_ptr<AtmosphereModel>& s = sources[turbidity];
+  if (!s) s = make_reference_sky_source(AtmosphereParameters{}, turbidity);
+  return s.get();
+}
+
+// The LUT with only the layers `keep_km` of its own (to compare layer sets from one dense bake;
+// the fits' chains start differently in a bake of the subset, so its cells are close, not equal).
+ThesisLut layer_subset(const ThesisLut& lut, const std::vector<double>& keep_km) {
+  ThesisLut out = lut;
+  out.grid.layer_altitudes_m.clear();
+  out.cells.clear();
+  const std::size_t per_layer = lut.grid.turbidities.size() * lut.grid.sun_zeniths_deg.size();
+  for (double km : keep_km) {
+    const auto it = std::find(lut.grid.layer_altitudes_m.begin(), lut.grid.layer_altitudes_m.end(), km * 1000.0);
+    if (it == lut.grid.layer_altitudes_m.end()) throw std::runtime_error("no layer at " + std::to_string(km) + " km");
+    const std::size_t l = static_cast<std::size_t>(it - lut.grid.layer_altitudes_m.begin());
+    out.grid.layer_altitudes_m.push_back(km * 1000.0);
+    out.cells.insert(out.cells.end(), lut.cells.begin() + l * per_layer, lut.cells.begin() + (l + 1) * per_layer);
+  }
+  return out;
+}
+
+// Measures `lut` (named `name` in the table) over the cases; prints one row per case and the
+// pooled rows.
+LayerErrors measure_layers(const ThesisLut& lut, const std::string& name) {
+  std::vector<LayerCase> cases(std::begin(kLayerCases), std::end(kLayerCases));
+  const std::size_t n_fixed = cases.size();
+  const std::vector<double>& z = lut.grid.layer_altitudes_m;
+  const LayerCase cycle[] = {{0, 30, 2}, {0, 40, 3}, {0, 50, 4.5}, {0, 60, 6}};
+  for (std::size_t i = 0; i + 1 < z.size(); ++i) {
+    LayerCase k = cycle[i % 4];
+    k.altitude_km = 0.5e-3 * (z[i] + z[i + 1]);
+    cases.push_back(k);
+  }
+  std::vector<bool> fixed(cases.size(), false);
+  for (std::size_t i = 0; i < n_fixed; ++i) fixed[i] = true;
+  std::vector<std::size_t> order(cases.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cases[a].turbidity < cases[b].turbidity; });
+  std::ostringstream layers;
+  for (std::size_t i = 0; i < z.size(); ++i) layers << (i ? ", " : "") << z[i] / 1000.0;
+  std::printf("LUT %s, layers %s km\n| altitude km | at a layer | T | sun zenith deg | median | p95 |\n", name.c_str(),
+              layers.str().c_str());
+  std::vector<double> all, at, between, fixed_all;
+  std::map<double, std::vector<double>> by_altitude;
+  for (std::size_t i : order) {
+    const LayerCase& k = cases[i];
+    AtmosphereModel* reference = layer_reference(k.turbidity);
+    AtmosphereParameters atmosphere;
+    atmosphere.turbidity = k.turbidity;
+    ThesisModel thesis(lut, atmosphere, AltitudeInterpolation::kLogLuminance, name);
+    const SkyConditions c{k.altitude_km * 1000.0, k.sun_zenith_deg * kDeg};
+    const std::vector<double> rel = layer_case_errors(thesis, *reference, c);
+    const bool at_layer = std::find(z.begin(), z.end(), c.observer_altitude_m) != z.end();
+    const Quantiles q = quantiles(rel);
+    std::printf("| %g | %s | %g | %g | %.3f | %.3f |\n", k.altitude_km, at_layer ? "yes" : "no", k.turbidity,
+                k.sun_zenith_deg, q.median, q.p95);
+    all.insert(all.end(), rel.begin(), rel.end());
+    if (fixed[i]) fixed_all.insert(fixed_all.end(), rel.begin(), rel.end());
+    (at_layer ? at : between).insert((at_layer ? at : between).end(), rel.begin(), rel.end());
+    by_altitude[k.altitude_km].insert(by_altitude[k.altitude_km].end(), rel.begin(), rel.end());
+  }
+  LayerErrors e{quantiles(all), quantiles(at), quantiles(between), quantiles(fixed_all), {}};
+  for (const auto& [h, rel] : by_altitude) e.by_altitude_km[h] = quantiles(rel);
+  std::printf("| pooled | median | p95 | views |\n");
+  std::printf("| overall | %.3f | %.3f | %zu |\n", e.overall.median, e.overall.p95, e.overall.n);
+  std::printf("| the 13 fixed cases | %.3f | %.3f | %zu |\n", e.fixed_cases.median, e.fixed_cases.p95, e.fixed_cases.n);
+  std::printf("| at layers | %.3f | %.3f | %zu |\n", e.at_layers.median, e.at_layers.p95, e.at_layers.n);
+  std::printf("| between layers | %.3f | %.3f | %zu |\n", e.between_layers.median, e.between_layers.p95,
+              e.between_layers.n);
+  return e;
+}
+
+// The bounds docs/thesis-model.md states for the shipped LUT: median below 5 % and p95 below 15 %
+// at every altitude of the cases (each altitude's cases pooled), so at and between its layers.
+// SKYRENDER_LAYERS_LUT=path/to/x.lut also measures (prints, no bounds) another LUT, e.g.
+// configs/lut/thesis5.yaml's bake; with SKYRENDER_LAYERS_KM="0,3,6,...;0,6,..." the given subsets
+// of its layers, one after the other (how the default's layers were chosen from one dense bake).
+TEST(ShippedLut, HoldsBetweenItsLayers) {
+  const LayerErrors e = measure_layers(read_lut(kShippedLut), "default.lut");
+  for (const auto& [h_km, q] : e.by_altitude_km) {
+    EXPECT_LT(q.median, 0.05) << h_km << " km";
+    EXPECT_LT(q.p95, 0.15) << h_km << " km";
+  }
+  EXPECT_LT(e.between_layers.median, 0.05);
+  EXPECT_LT(e.between_layers.p95, 0.15);
+  const char* other = std::getenv("SKYRENDER_LAYERS_LUT");
+  if (!other) return;
+  const ThesisLut lut = read_lut(other);
+  const char* subsets = std::getenv("SKYRENDER_LAYERS_KM");
+  if (!subsets) {
+    measure_layers(lut, other);
+    return;
+  }
+  std::stringstream sets(subsets);
+  for (std::string set; std::getline(sets, set, ';');) {
+    std::vector<double> keep_km;
+    std::stringstream values(set);
+    for (std::string v; std::getline(values, v, ',');) keep_km.push_back(std::stod(v));
+    measure_layers(layer_subset(lut, keep_km), std::string(other) + " subset");
+  }
 }
 
 TEST(ThesisAgainstReference, AtAndBetweenTheLayers) {
