@@ -1,7 +1,9 @@
 # The default bake of the thesis model's LUT (skyrender bake; docs/thesis-model.md explains the
 # choices and the measurements behind them). Every key:
-#   layers_km        the reference layers: observer altitudes whose skies are simulated and fitted
-#                    (the thesis's five); the model interpolates between them (0..30 km).
+#   layers_km        the reference layers: observer altitudes whose skies are simulated and fitted;
+#                    the model interpolates between them (0..30 km). The thesis's five plus 1.5 and
+#                    3 km, where the aerosols (scale height 1.2 km) change the sky fastest
+#                    (configs/lut/thesis5.yaml is the thesis's five).
 #   turbidities      docs/spec/reference-atmosphere.md's T, strictly increasing, covering 1.5..10.
 #   sun_zeniths_deg  sun zenith angles at the observer, strictly increasing, 0..96; denser near the
 #                    horizon, where the sky changes fastest with the sun.
@@ -11,7 +13,7 @@
 #                    (cos theta + sin dip): how the Perez gradation term sees the horizon.
 #   source           reference (the spectral solver) or synthetic (a known Perez sky, for tests).
 #   synthetic_noise  relative noise of the synthetic source (0 = exact).
-layers_km: [0, 6, 12, 20, 30]
+layers_km: [0, 1.5, 3, 6, 12, 20, 30]
 turbidities: [1.5, 2, 2.5, 3, 4, 6, 8, 10]
 sun_zeniths_deg: [0, 10, 20, 30, 40, 50, 60, 65, 70, 75, 80, 83, 86, 88, 89, 90, 92, 94, 96]
 directions: thesis271

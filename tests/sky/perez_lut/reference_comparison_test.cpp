@@ -124,10 +124,9 @@ Errors compare(ThesisModel& thesis, AtmosphereModel& reference, const SkyConditi
 //   T = 3:   3 km / 45 deg, 12 km / 50 deg, 30 km / 35 deg
 //   T = 4.5: 3 km / 55 deg, 6 km / 40 deg, 16 km / 30 deg, 20 km / 60 deg
 //   T = 6:   0 km / 60 deg, 10 km / 35 deg, 25 km / 55 deg
-// plus one case at the middle of every interval between two of the LUT's layers (where linear
-// interpolation is furthest from both layers), turbidity and sun zenith cycling through
-// (2, 30), (3, 40), (4.5, 50), (6, 60) deg; so a LUT is measured between all its layers, whatever
-// they are. Views: true zenith 0..70 deg by 5, azimuth 0..345 deg by 15 (from the sun's
+// plus four cases at the middle of every interval between two of the LUT's layers (where linear
+// interpolation is furthest from both layers): T = 2 / 30 deg, 3 / 40 deg, 4.5 / 50 deg, 6 / 60 deg;
+// so a LUT is measured between all its layers, whatever they are. Views: true zenith 0..70 deg by 5, azimuth 0..345 deg by 15 (from the sun's
 // vertical), more than 5 deg from the sun; the model's sky as rendered (sky_radiance: the texture,
 // RGB back to luminance) against the reference sky source's spectrum at the same conditions.
 struct LayerCase {
@@ -203,11 +202,11 @@ LayerErrors measure_layers(const ThesisLut& lut, const std::string& name) {
   const std::size_t n_fixed = cases.size();
   const std::vector<double>& z = lut.grid.layer_altitudes_m;
   const LayerCase cycle[] = {{0, 30, 2}, {0, 40, 3}, {0, 50, 4.5}, {0, 60, 6}};
-  for (std::size_t i = 0; i + 1 < z.size(); ++i) {
-    LayerCase k = cycle[i % 4];
-    k.altitude_km = 0.5e-3 * (z[i] + z[i + 1]);
-    cases.push_back(k);
-  }
+  for (std::size_t i = 0; i + 1 < z.size(); ++i)
+    for (LayerCase k : cycle) {
+      k.altitude_km = 0.5e-3 * (z[i] + z[i + 1]);
+      cases.push_back(k);
+    }
   std::vector<bool> fixed(cases.size(), false);
   for (std::size_t i = 0; i < n_fixed; ++i) fixed[i] = true;
   std::vector<std::size_t> order(cases.size());
@@ -238,7 +237,13 @@ LayerErrors measure_layers(const ThesisLut& lut, const std::string& name) {
     by_altitude[k.altitude_km].insert(by_altitude[k.altitude_km].end(), rel.begin(), rel.end());
   }
   LayerErrors e{quantiles(all), quantiles(at), quantiles(between), quantiles(fixed_all), {}};
-  for (const auto& [h, rel] : by_altitude) e.by_altitude_km[h] = quantiles(rel);
+  std::printf("| altitude km | at a layer | median | p95 | views |\n");
+  for (const auto& [h, rel] : by_altitude) {
+    e.by_altitude_km[h] = quantiles(rel);
+    const bool at_layer = std::find(z.begin(), z.end(), h * 1000.0) != z.end();
+    std::printf("| %g | %s | %.3f | %.3f | %zu |\n", h, at_layer ? "yes" : "no", e.by_altitude_km[h].median,
+                e.by_altitude_km[h].p95, e.by_altitude_km[h].n);
+  }
   std::printf("| pooled | median | p95 | views |\n");
   std::printf("| overall | %.3f | %.3f | %zu |\n", e.overall.median, e.overall.p95, e.overall.n);
   std::printf("| the 13 fixed cases | %.3f | %.3f | %zu |\n", e.fixed_cases.median, e.fixed_cases.p95, e.fixed_cases.n);
