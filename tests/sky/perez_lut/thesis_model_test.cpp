@@ -276,9 +276,12 @@ namespace {
 // between: away from the sun no clear sky is brighter than a few 10^4 cd/m^2. Before the gradation
 // floor (thesis_model.cpp, layer_gradation_cosine) it reached 1.8e8 cd/m^2 at 12 km.
 TEST(ThesisModel, ShippedSkyIsBoundedUpToTheGeometricHorizon) {
-  ThesisModel m(read_lut(std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut"), with_turbidity(2.0),
-                AltitudeInterpolation::kLogLuminance, "default.lut");
-  for (double h : {0.0, 3000.0, 6000.0, 12000.0, 20000.0, 30000.0}) {
+  const ThesisLut lut = read_lut(std::string(SKYRENDER_SOURCE_DIR) + "/configs/lut/default.lut");
+  ThesisModel m(lut, with_turbidity(2.0), AltitudeInterpolation::kLogLuminance, "default.lut");
+  std::vector<double> altitudes_m = lut.grid.layer_altitudes_m;  // every layer and every midpoint
+  for (std::size_t i = 0; i + 1 < lut.grid.layer_altitudes_m.size(); ++i)
+    altitudes_m.push_back(0.5 * (lut.grid.layer_altitudes_m[i] + lut.grid.layer_altitudes_m[i + 1]));
+  for (double h : altitudes_m) {
     for (double sun_deg : {30.0, 60.0, 85.0}) {
       m.prepare({h, sun_deg * kDegToRad});
       const double horizon_deg = 90.0 + horizon_dip_rad(h) / kDegToRad;
