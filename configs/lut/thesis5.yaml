@@ -1,7 +1,7 @@
 # The thesis's own five reference layers, otherwise the default bake's grid (configs/lut/default.yaml):
 #   skyrender bake --config configs/lut/thesis5.yaml --out thesis5.lut
 # Not shipped; docs/thesis-model.md ("Layers") measures it against the default: between its layers,
-# at 3 km, the sky's median luminance error is ~19 %. Every key:
+# at 3 km, the sky's median luminance error is 20 %. Every key:
 #   layers_km        the reference layers: observer altitudes whose skies are simulated and fitted
 #                    (the thesis's five); the model interpolates between them (0..30 km).
 #   turbidities      docs/spec/reference-atmosphere.md's T, strictly increasing, covering 1.5..10.

@@ -1,5 +1,5 @@
 #pragma once
-// Interpolation of the five reference layers' skies to the observer's altitude (thesis-model.md,
+// Interpolation of the reference layers' skies to the observer's altitude (thesis-model.md,
 // "Run time" 1).
 //
 // kLagrange is the thesis's: 4-point Lagrange interpolation of Y, x and y over the layers. With
