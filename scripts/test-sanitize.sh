@@ -24,6 +24,17 @@ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYREN
   -DSKYRENDER_AVX2=OFF ${SKYRENDER_CMAKE_ARGS:-}
 cmake --build "$build" -j "$jobs"
 built=$(date +%s)
+# The reference tables of the pipeline tests' scenes (their shared lighting and the reference
+# renders), computed by the Release suite when it ran first (.ci/run): under the sanitizers each
+# atmosphere's full-resolution tables take ~3 minutes (175 s measured for the ground golden scene).
+# They are data (as scripts/check-lane-widths.sh's two builds share the default cache's tables);
+# the table computation itself runs under the sanitizers in sky_reference_tests and shade_tests
+# (their own caches, not seeded), the cache's reading and writing here.
+release_cache="$root/build/tests/pipeline/model-cache"
+if [[ -d "$release_cache" ]]; then
+  mkdir -p "$build/tests/pipeline/model-cache"
+  cp -a "$release_cache/." "$build/tests/pipeline/model-cache/"
+fi
 # detect_leaks: the tests own every allocation; halt_on_error: a report fails the test.
 # Suppressed: OIIO 2.4's PNG reader leaks the 31-byte error string of ImageInput::geterror when
 # libpng longjmps out of a truncated file (third party; seen on every truncated PNG).

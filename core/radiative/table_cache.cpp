@@ -6,20 +6,16 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/fnv1a.h"
 #include "core/common/text.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
 
-std::uint64_t fnv1a64(const std::string& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
+// FNV-1a 64 of the raw bytes (core/common/fnv1a.h; not length-prefixed: the cache's file names
+// and digests are those of the bytes alone).
+std::uint64_t fnv1a64(const std::string& s) { return Fnv1a64().bytes(s.data(), s.size()).value(); }
 
 std::string spectrum_digest(const Spectrum& s) {
   std::string bytes(reinterpret_cast<const char*>(s.v.data()), sizeof(double) * kSpectrumSamples);

@@ -16,6 +16,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/math_constants.h"
+#include "core/common/stopwatch.h"
 #include "core/output/display_encoder.h"
 #include "core/output/image_writers.h"
 #include "core/output/run_log.h"
@@ -32,9 +33,10 @@ namespace skyrender {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
+using Clock = Stopwatch::Clock;
 
-double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+// Milliseconds since t0 (core/common/stopwatch.h).
+double ms_since(Clock::time_point t0) { return Stopwatch::ms_between(t0, Clock::now()); }
 
 
 // A frame's file is complete when it exists, has the expected size and all its pixels decode.
@@ -293,7 +295,7 @@ LoopTimes render_frames(const SequenceWorld& w, const SequenceOptions& options, 
     timing.write_ms = done->write_ms;
     // Writes overlap the next frame's rendering: a frame's total is the wall time since the
     // previous frame landed, so that 1000 / total_ms is the sequence's throughput.
-    timing.total_ms = std::chrono::duration<double, std::milli>(done->finished - last_finish).count();
+    timing.total_ms = Stopwatch::ms_between(last_finish, done->finished);
     last_finish = done->finished;
     log.add(timing);
     loop.totals_ms.push_back(timing.total_ms);
