@@ -1,4 +1,4 @@
-include(${CMAKE_CURRENT_SOURCE_DIR}/embed_csv.cmake)
+include(${PROJECT_SOURCE_DIR}/core/common/embed_csv.cmake)
 set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 skyrender_embed_csv(${_data}/cie1931_2deg_5nm.csv kCie1931_5nm _cie)
 skyrender_embed_csv(${_data}/solar_irradiance_10nm.csv kSolarIrradiance_10nm _sun)
