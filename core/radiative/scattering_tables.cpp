@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 
 #include "core/common/error.h"
 #include "core/common/math_constants.h"
@@ -89,7 +90,49 @@ double TableGrid::r_at(int i) const {
   const double x = static_cast<double>(i) / (n_.r - 1);
   return Rg_ + kRadiusWarp_m * (std::pow(1.0 + (Rt_ - Rg_) / kRadiusWarp_m, x) - 1.0);
 }
-double TableGrid::mu_s_at(int j) const { return std::cos(kMaxSunZenith_rad * j / (n_.mu_s - 1)); }
+// Sun zenith nodes: uniform in a warped angle U(theta_s), piecewise linear and continuous, one unit
+// per kSunWarp[i].degrees_per_unit on each band (sun_warp_units below); with the default 53
+// nodes, 5 deg apart up to 80 deg, 1 deg to 88, 0.5 deg to 96, 1 deg to 104, 4 deg to 120. Why:
+// near the terminator the radiance at a point falls by orders of magnitude within a few degrees
+// of sun angle (the point's sun sets at 90-92.5 deg from 0-6 km, 97.8 deg at 60 km), and linear
+// interpolation across it overestimated the order-2 density. Measured against the Monte Carlo,
+// views through the Earth's shadow (observer 6 km, sun 90 deg, 180 deg from the sun, order 2):
+// +49 % at 400 nm with 24 nodes uniform in angle (5.2 deg), +16 % with 48, +6 % with 96; 1 deg
+// nodes over 80-104 deg gave +4 to +6 %, 0.5 deg +3 to +5 % (the Monte Carlo's own 2 %); from 1 km
+// with the sun at 92 deg, 1 deg nodes still left +8 to +10 % at 700 nm toward the sun, 0.5 deg
+// within 3 % (tests/radiative/earth_shadow_test.cpp).
+namespace {
+struct SunWarpBand {
+  double end_deg, degrees_per_unit;
+};
+constexpr SunWarpBand kSunWarp[] = {{80.0, 5.0}, {88.0, 1.0}, {96.0, 0.5}, {104.0, 1.0}, {120.0, 4.0}};
+
+// U(theta_s) and its inverse; U(120 deg) = kSunWarpUnits.
+double sun_warp_units(double theta_deg) {
+  double u = 0.0, start = 0.0;
+  for (const SunWarpBand& b : kSunWarp) {
+    if (theta_deg <= b.end_deg) return u + (theta_deg - start) / b.degrees_per_unit;
+    u += (b.end_deg - start) / b.degrees_per_unit;
+    start = b.end_deg;
+  }
+  return u;
+}
+double sun_warp_degrees(double units) {
+  double u = 0.0, start = 0.0;
+  for (const SunWarpBand& b : kSunWarp) {
+    const double width = (b.end_deg - start) / b.degrees_per_unit;
+    if (units <= u + width) return start + (units - u) * b.degrees_per_unit;
+    u += width;
+    start = b.end_deg;
+  }
+  return start;
+}
+const double kSunWarpUnits = sun_warp_units(kSunWarp[std::size(kSunWarp) - 1].end_deg);
+}  // namespace
+
+double TableGrid::mu_s_at(int j) const {
+  return std::cos(sun_warp_degrees(kSunWarpUnits * j / (n_.mu_s - 1)) * kDegToRad);
+}
 // Outgoing view zenith nodes: the elevation e = (pi/2) sign(y) |y|^1.5, y uniform in [-1, 1], so the
 // nodes are ~6 times denser at the horizon (where the aerosol convolution of the sky/ground jump
 // varies fastest) than at the zenith and nadir.
@@ -105,7 +148,8 @@ double TableGrid::r_index(double r_m) const {
   return clamp_index(x * (n_.r - 1), n_.r);
 }
 double TableGrid::mu_s_index(double mu_s) const {
-  return clamp_index(std::acos(std::clamp(mu_s, -1.0, 1.0)) / kMaxSunZenith_rad * (n_.mu_s - 1), n_.mu_s);
+  const double theta_deg = std::acos(std::clamp(mu_s, -1.0, 1.0)) * kRadToDeg;
+  return clamp_index(sun_warp_units(theta_deg) / kSunWarpUnits * (n_.mu_s - 1), n_.mu_s);
 }
 double TableGrid::mu_index(double mu) const {
   const double e = std::asin(std::clamp(mu, -1.0, 1.0)) / (0.5 * kPi);  // elevation / (pi/2)

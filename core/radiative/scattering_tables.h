@@ -29,7 +29,7 @@ namespace skyrender {
 // Sizes of the tables and of the direction quadrature (multiplied by the resolution scale).
 struct TableSizes {
   int r = 20;          // radius nodes, equally spaced in log(1 + z / 100 m)
-  int mu_s = 24;       // sun zenith nodes, uniform in angle over [0, kMaxSunZenith]
+  int mu_s = 53;       // sun zenith nodes over [0, kMaxSunZenith], 0.5 deg apart at 88-96 deg (TableGrid)
   int mu = 32;         // outgoing view zenith nodes of A_M, denser towards the horizon
   int phi = 13;        // outgoing azimuth nodes of A_M, uniform over [0, pi]; must be quad_phi / 2 + 1
   int quad_up = 10;    // Gauss-Legendre nodes of the incoming quadrature in mu over [0, 1]

@@ -17,8 +17,9 @@ namespace skyrender {
 // 2: A_M stored over S(nu), internal steps 0.5, h0 = 100 m; 3: the ground segment of the incoming
 // quadrature crowded toward the horizon as y^3 (never baked: wrong by +2.8 % at T = 10); 4: crowded
 // as y^2 with 8 nodes instead of 6 (never baked); 5: only the coarse quadrature's ground segment
-// (orders >= 3) crowded as y^2, 4 nodes instead of 3 Gauss-Legendre (multiple_scattering.cpp, kGroundCrowding).
-inline constexpr int kScatteringSolverVersion = 5;
+// (orders >= 3) crowded as y^2, 4 nodes instead of 3 Gauss-Legendre (multiple_scattering.cpp, kGroundCrowding);
+// 6: 53 sun nodes, 0.5 deg apart over 88-96 deg (TableGrid), for the Earth's shadow.
+inline constexpr int kScatteringSolverVersion = 6;
 
 std::string scattering_cache_key(const AtmosphereParameters& parameters, const TableSizes& sizes, int orders);
 std::filesystem::path scattering_cache_file(const std::filesystem::path& dir, const std::string& key);
