@@ -76,8 +76,11 @@ int main(int argc, char** argv) {
                                                             ".." + sr::format_number(sr::kMaxSunZenith_deg) + ", as a scene's sun)")
       ->required();
   s->add_option("--turbidity", sky.turbidity, "Turbidity T (" + sr::format_number(sr::kMinTurbidity) + ".." + sr::format_number(sr::kMaxTurbidity) +
-                                                  ", as a scene's atmosphere.turbidity; models state the range they cover)")
-      ->capture_default_str();
+                                                  ", as a scene's atmosphere.turbidity; models state the range they cover), the "
+                                                  "reference atmosphere's other keys kept (default: 3, or the --atmosphere file's)");
+  s->add_option("--atmosphere", sky.atmosphere_file, "Atmosphere YAML: the keys of a scene's atmosphere: block (preset, turbidity or "
+                                                     "aerosol_optical_depth_550, angstrom_alpha, ...; docs/atmosphere.md), as fit-atmosphere "
+                                                     "writes it; not with --turbidity (default: the reference atmosphere)");
   s->add_option("--lut", sky.lut_file, "LUT file for the thesis model (default: the shipped configs/lut/default.lut)");
   s->add_option("--directions", sky.directions, "thesis271 (the thesis's 271-direction sky map) or a CSV view_zenith_deg,view_azimuth_deg")
       ->capture_default_str();

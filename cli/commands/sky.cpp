@@ -10,6 +10,7 @@
 #include "core/common/error.h"
 #include "core/common/math_constants.h"
 #include "core/common/text.h"
+#include "core/config/atmosphere_block.h"
 #include "core/scene/limits.h"
 #include "core/sky/model_registry.h"
 #include "core/sky/perez_lut/sky_directions.h"
@@ -64,12 +65,17 @@ int run_sky(const SkyCommandOptions& o) {
     // differ by at most the arc of the terrain patch, so one range serves both.
     check_option_range("--altitude-m", o.altitude_m, kMinAltitude_m, kMaxAltitude_m, "above the ground, below the top of the atmosphere");
     check_option_range("--sun-zenith-deg", o.sun_zenith_deg, kMinSunZenith_deg, kMaxSunZenith_deg);
-    check_option_range("--turbidity", o.turbidity, kMinTurbidity, kMaxTurbidity);
+    if (o.turbidity && !o.atmosphere_file.empty())
+      throw InputError("--turbidity and --atmosphere: give the atmosphere once (the file's turbidity or aerosol_optical_depth_550)");
+    if (o.turbidity) check_option_range("--turbidity", *o.turbidity, kMinTurbidity, kMaxTurbidity);
     if (o.length_m) check_option_range("--length-m", *o.length_m, kMinSegmentLength_m, kMaxSegmentLength_m);
     const std::vector<ViewDirection> dirs = o.directions == "thesis271" ? thesis_271_directions() : read_directions_csv(o.directions);
 
     ModelBuildOptions build;
-    build.atmosphere.turbidity = o.turbidity;
+    if (!o.atmosphere_file.empty()) build.atmosphere = load_atmosphere_file(o.atmosphere_file);
+    if (o.turbidity) build.atmosphere.turbidity = *o.turbidity;
+    const AtmosphereParameters& atmosphere = build.atmosphere;
+    const AtmosphereKeys honoured = find_model(o.model, "--model").honours;
     build.settings.name = o.model;
     build.settings.lut.file = o.lut_file;
     build.cache_dir = o.cache_dir.empty() ? default_cache_dir() : o.cache_dir;
@@ -83,8 +89,11 @@ int run_sky(const SkyCommandOptions& o) {
     const bool spectral = model->sky_spectrum(glm::dvec3(0, 0, 1)).has_value();
     const bool aerial = o.length_m.has_value();
     const double length_m = o.length_m.value_or(0.0);
-    std::string out = "# altitude_m=" + num(o.altitude_m) + " sun_zenith_deg=" + num(o.sun_zenith_deg) + " turbidity=" + num(o.turbidity) +
+    std::string out = "# altitude_m=" + num(o.altitude_m) + " sun_zenith_deg=" + num(o.sun_zenith_deg) + " turbidity=" + num(atmosphere.turbidity) +
                       " model=" + o.model + (aerial ? " length_m=" + num(length_m) : "") + "\n";
+    out += "# atmosphere_used=" + atmosphere_keys_text(atmosphere, honoured) + "\n";
+    if (const std::string ignored = atmosphere_keys_text(atmosphere, ~honoured & kAllAtmosphereKeys); !ignored.empty())
+      out += "# atmosphere_ignored=" + ignored + "\n";
     if (!model->identity().empty()) out += "# model_identity=" + model->identity() + "\n";
     if (aerial) out += "# X,Y,Z: in-scattered radiance of the segment only (cd/m^2); T: its transmittance\n";
     out += "view_zenith_deg,view_azimuth_deg,X,Y,Z";

@@ -1,5 +1,5 @@
 #pragma once
-// `skyrender sky --model NAME --altitude-m H --sun-zenith-deg S [--turbidity T] [--lut FILE]
+// `skyrender sky --model NAME --altitude-m H --sun-zenith-deg S [--turbidity T] [--atmosphere FILE.yaml] [--lut FILE]
 //                [--directions thesis271|FILE.csv] [--length-m D] --out FILE.csv`
 // Writes the sky sample file of docs/spec/reference-atmosphere.md for any model.
 #include <optional>
@@ -12,7 +12,8 @@ struct SkyCommandOptions {
   std::string model;
   double altitude_m = 0.0;
   double sun_zenith_deg = 0.0;
-  double turbidity = 3.0;
+  std::optional<double> turbidity;  // alone: the reference atmosphere with this turbidity (default 3)
+  std::string atmosphere_file;      // an atmosphere: block (core/config/atmosphere_block.h); not with --turbidity
   std::string lut_file;
   std::string directions = "thesis271";
   std::optional<double> length_m;  // not given: sky radiance; given: aerial perspective of the first length_m

@@ -39,8 +39,10 @@ sun:                          # the sun at the terrain centre (it is at infinity
   #   - {time_s: 0, zenith_deg: 80, azimuth_deg: 250}
   #   - {time_s: 10, zenith_deg: 92, azimuth_deg: 255}
 
-atmosphere:                   # defaults: the reference atmosphere of the project (docs/spec/reference-atmosphere.md)
+atmosphere:                   # defaults: the reference atmosphere of the project (docs/spec/reference-atmosphere.md); docs/atmosphere.md
+  # preset: continental_clean # an aerosol type (OPAC): sets the next four keys' aerosol values and the amount; keys below override it
   turbidity: 3                # T = (t_molecules + t_aerosols) / t_molecules at 550 nm; 1..20 (models cover 1.5..10 or less)
+  # aerosol_optical_depth_550: 0.2169   # the amount as a sun photometer gives it, instead of turbidity (not both)
   angstrom_alpha: 1.3         # aerosol optical depth ~ lambda^-alpha
   aerosol_scale_height_m: 1200
   aerosol_single_scattering_albedo: 0.9

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "core/atmosphere/aerosol_amount.h"
 #include "core/common/earth.h"
 #include "core/common/error.h"
 #include "core/common/text.h"
@@ -63,13 +64,8 @@ Atmosphere::Atmosphere(const AtmosphereParameters& parameters)
 }
 
 void Atmosphere::set_aerosols() {
-  // tau_R(550): the spec's H_R * beta_R(550) for the exponential profile; the vertical column of
-  // the US 1976 profile otherwise (turbidity compares with the pure molecular atmosphere).
-  const double beta_550 = p_.rayleigh_beta_1um_per_m * std::pow(0.55, -4.0);
-  const double molecular_column_m = p_.molecular_profile == MolecularProfile::kExponential
-                                        ? p_.rayleigh_scale_height_m
-                                        : columns(p_.ground_radius_m, 1.0, p_.top_radius_m - p_.ground_radius_m).molecular_m;
-  aerosol_tau_550_ = (p_.turbidity - 1.0) * beta_550 * molecular_column_m;
+  // tau_a(550) = (T - 1) tau_R(550) (aerosol_amount.h).
+  aerosol_tau_550_ = skyrender::aerosol_optical_depth_550(p_);
   // beta_a,ext(lambda, 0) = tau_a(550) (lambda / 550)^-alpha / H_a   (Angstrom law).
   for (std::size_t i = 0; i < kSpectrumSamples; ++i)
     aerosol_ext_ground_[i] = aerosol_tau_550_ * std::pow(wavelength_nm(i) / 550.0, -p_.angstrom_alpha) / p_.aerosol_scale_height_m;

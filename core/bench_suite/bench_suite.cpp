@@ -8,6 +8,8 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/text.h"
+#include "core/atmosphere/aerosol_amount.h"
+#include "core/config/atmosphere_block.h"
 #include "core/config/yaml_reader.h"
 #include "core/scene/limits.h"
 #include "core/sky/model_registry.h"
@@ -27,8 +29,10 @@ double wrap_degrees(double a) {
   return a < 0.0 ? a + 360.0 : a;
 }
 
-BenchScene read_scene(YamlMap m, const YAML::Node& node) {
+// `atmosphere` is the suite's (its amount is the default of a scene that gives none).
+BenchScene read_scene(YamlMap m, const YAML::Node& node, const AtmosphereParameters& atmosphere) {
   BenchScene s;
+  s.turbidity = atmosphere.turbidity;
   s.line = node.Mark().line + 1;
   s.column = node.Mark().column + 1;
   const YAML::Node name_node = m.node("name");
@@ -43,7 +47,15 @@ BenchScene read_scene(YamlMap m, const YAML::Node& node) {
   s.pitch_deg = m.number("pitch_deg", s.pitch_deg, -89.0, 89.0);
   s.sun_zenith_deg = m.number("sun_zenith_deg", s.sun_zenith_deg, kMinSunZenith_deg, kMaxSunZenith_deg);
   s.sun_azimuth_deg = m.number("sun_azimuth_deg", s.sun_azimuth_deg, -360.0, 720.0);
+  if (m.has("turbidity") && m.has("aerosol_optical_depth_550"))
+    m.fail_at(m.node("aerosol_optical_depth_550"), "aerosol_optical_depth_550",
+              "give the aerosol amount once: turbidity or aerosol_optical_depth_550, not both");
   s.turbidity = m.number("turbidity", s.turbidity, kMinTurbidity, kMaxTurbidity);
+  if (m.has("aerosol_optical_depth_550")) {
+    const double tau_r = molecular_optical_depth_550(atmosphere);
+    s.turbidity = turbidity_for_aerosol_optical_depth_550(
+        atmosphere, m.number("aerosol_optical_depth_550", 0.0, 0.0, (kMaxTurbidity - 1.0) * tau_r));
+  }
   const bool has_look = m.has("look"), has_heading = m.has("heading_deg");
   if (has_look == has_heading)
     m.fail_at(has_look ? m.node("look") : node, "look", "give exactly one of look (toward-sun, away-from-sun) or heading_deg");
@@ -121,10 +133,7 @@ BenchSuite parse_suite_document(const std::string& yaml_text, const std::string&
     t.finish();
   }
   {
-    YamlMap a = top.map("atmosphere");
-    s.atmosphere.ground_albedo = a.number("ground_albedo", s.atmosphere.ground_albedo, 0.0, 1.0);
-    s.atmosphere.aerosol_g = a.number("aerosol_g", s.atmosphere.aerosol_g, -0.99, 0.99);
-    a.finish();
+    read_atmosphere_block(top.map("atmosphere"), s.atmosphere);
   }
 
   const YAML::Node scenes = top.node("scenes");
@@ -133,7 +142,7 @@ BenchSuite parse_suite_document(const std::string& yaml_text, const std::string&
   std::set<std::string> names;
   for (std::size_t i = 0; i < scenes.size(); ++i) {
     const std::string path = "scenes[" + std::to_string(i) + "]";
-    BenchScene sc = read_scene(YamlMap(scenes[i], path, file), scenes[i]);
+    BenchScene sc = read_scene(YamlMap(scenes[i], path, file), scenes[i], s.atmosphere);
     if (!names.insert(sc.name).second) yaml_fail(file, scenes[i]["name"].Mark(), path + ".name", "scene name '" + sc.name + "' used twice");
     s.scenes.push_back(sc);
   }

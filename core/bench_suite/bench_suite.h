@@ -22,7 +22,7 @@ struct BenchScene {
   double pitch_deg = 0.0;        // up positive
   double sun_zenith_deg = 45.0;  // at the terrain centre (the observer's differs by curvature)
   double sun_azimuth_deg = 180.0;
-  double turbidity = 3.0;
+  double turbidity = 3.0;        // or aerosol_optical_depth_550; default: the suite atmosphere's amount
   int line = 0, column = 0;      // 1-based position in the suite file, for run-time messages
 };
 

@@ -6,6 +6,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/config/atmosphere_block.h"
 #include "core/config/yaml_reader.h"
 #include "core/sky/model_registry.h"
 
@@ -126,20 +127,6 @@ void read_sun(YamlMap m, SunSettings& s) {
   m.finish();
 }
 
-void read_atmosphere(YamlMap m, AtmosphereParameters& a) {
-  a.turbidity = m.number("turbidity", a.turbidity, kMinTurbidity, kMaxTurbidity);
-  a.angstrom_alpha = m.number("angstrom_alpha", a.angstrom_alpha, 0.0, 4.0);
-  a.aerosol_scale_height_m = m.number("aerosol_scale_height_m", a.aerosol_scale_height_m, 100.0, 20000.0);
-  a.aerosol_single_scattering_albedo = m.number("aerosol_single_scattering_albedo", a.aerosol_single_scattering_albedo, 0.0, 1.0);
-  a.aerosol_g = m.number("aerosol_g", a.aerosol_g, -0.99, 0.99);
-  a.ozone_column_du = m.number("ozone_column_du", a.ozone_column_du, 0.0, 1000.0);
-  a.ground_albedo = m.number("ground_albedo", a.ground_albedo, 0.0, 1.0);
-  a.rayleigh_scale_height_m = m.number("rayleigh_scale_height_m", a.rayleigh_scale_height_m, 1000.0, 20000.0);
-  const std::string profile = m.choice("molecular_profile", "exponential", {"exponential", "us1976"});
-  a.molecular_profile = profile == "us1976" ? MolecularProfile::kUs1976 : MolecularProfile::kExponential;
-  m.finish();
-}
-
 void read_terrain(YamlMap m, TerrainSettings& t, const std::string& base_dir) {
   const std::string type = m.choice("type", "fbm", {"fbm", "heightmap", "none"});
   t.kind = type == "fbm" ? TerrainKind::kFbm : (type == "heightmap" ? TerrainKind::kHeightmap : TerrainKind::kNone);
@@ -243,7 +230,7 @@ Scene read_scene(const YAML::Node& root, const std::string& file) {
   if (!top.has("flight")) throw InputError(file + ": flight: missing; a scene needs flight.keyframes");
   read_flight(top.map("flight"), s.flight);
   read_sun(top.map("sun"), s.sun);
-  read_atmosphere(top.map("atmosphere"), s.atmosphere);
+  read_atmosphere_block(top.map("atmosphere"), s.atmosphere);
   read_terrain(top.map("terrain"), s.terrain, base_dir);
   read_model(top.map("model"), s.model, base_dir);
   read_colour(top.map("colour"), s.colour, base_dir);

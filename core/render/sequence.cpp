@@ -241,6 +241,7 @@ struct SequenceWorld {
   const DisplayEncoder* encoder;
   double exposure_scale;
   fs::path dir;
+  AtmosphereKeys atmosphere_honoured;  // the model's registry entry says which keys it honours
 };
 
 Metadata frame_metadata(const SequenceWorld& w, const FramePlan& plan) {
@@ -257,6 +258,9 @@ Metadata frame_metadata(const SequenceWorld& w, const FramePlan& plan) {
       {"skyrender:sun_azimuth_deg", static_cast<float>(plan.sun.azimuth_deg)},
       {"skyrender:sun_zenith_at_observer_deg", static_cast<float>(plan.setup.conditions.sun_zenith_rad * kRadToDeg)},
       {"skyrender:turbidity", static_cast<float>(scene.atmosphere.turbidity)},
+      // Every atmosphere key, split by what the model honours (its registry entry).
+      {"skyrender:atmosphere_used", atmosphere_keys_text(scene.atmosphere, w.atmosphere_honoured)},
+      {"skyrender:atmosphere_ignored", atmosphere_keys_text(scene.atmosphere, ~w.atmosphere_honoured & kAllAtmosphereKeys)},
       {"skyrender:observer_altitude_m", static_cast<float>(plan.setup.conditions.observer_altitude_m)},
       {"skyrender:camera_position_world_m", std::vector<float>{static_cast<float>(pose.position_world.x), static_cast<float>(pose.position_world.y),
                                                                 static_cast<float>(pose.position_world.z)}},
@@ -375,6 +379,8 @@ void write_run_summary(const SequenceWorld& w, const SequenceOptions& options, c
       .add("scene", scene.source_file)
       .add("model", w.model.name().data())
       .add("model_identity", w.model.identity())
+      .add("atmosphere_used", atmosphere_keys_text(scene.atmosphere, w.atmosphere_honoured))
+      .add("atmosphere_ignored", atmosphere_keys_text(scene.atmosphere, ~w.atmosphere_honoured & kAllAtmosphereKeys))
       .add("width", scene.output.width)
       .add("height", scene.output.height)
       .add("threads", static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)))
@@ -429,7 +435,8 @@ SequenceResult render_sequence(const Scene& scene_in, const SequenceOptions& opt
   const std::string log_suffix = open_output_dir(scene, options);
   times.total_ms = ms_since(t_setup);
   const SequenceWorld world{scene,  plans, *model, terrain.get(), tracer.get(), lighting, encoder.get(),
-                            DisplayEncoder::exposure_scale_for_ev100(scene.colour.exposure_ev100), fs::path(scene.output.dir)};
+                            DisplayEncoder::exposure_scale_for_ev100(scene.colour.exposure_ev100), fs::path(scene.output.dir),
+                            find_model(model->name()).honours};
   const LoopTimes loop = render_frames(world, options, log_suffix, stop, result);
   write_run_summary(world, options, log_suffix, times, loop, t_setup, result);
   return result;

@@ -46,29 +46,38 @@ std::string name_list(bool available_only) {
   return list;
 }
 
+// The atmosphere keys the analytic models read (what their code takes from AtmosphereParameters):
+// the aerosol amount as turbidity, the ground albedo for the ground they show, and what their
+// aerial perspective uses (Preetham's: the two scale heights and the aerosol phase's g). The
+// reference, precomputed and thesis models honour every key (the thesis LUT refuses an
+// atmosphere other than the one it was baked for, except for the turbidity axis).
+constexpr AtmosphereKeys kPreethamKeys = kAerosolAmount | kGroundAlbedo | kRayleighScaleHeight | kAerosolScaleHeight | kAerosolG;
+constexpr AtmosphereKeys kHoffmanPreethamKeys = kAerosolAmount | kGroundAlbedo | kRayleighScaleHeight | kAerosolG;
+constexpr AtmosphereKeys kNielsenKeys = kAerosolAmount | kGroundAlbedo | kRayleighScaleHeight | kAerosolScaleHeight | kAerosolG;
+
 }  // namespace
 
 const std::vector<ModelEntry>& model_registry() {
   static const std::vector<ModelEntry> registry = {
       {"reference", "the spectral solver: 48 wavelengths, all orders, ozone, spherical Earth (the ground truth)",
-       "scattering_orders", make_reference},
+       "scattering_orders", kAllAtmosphereKeys, make_reference},
       {"thesis", "the seed thesis: Perez fits of the reference at reference altitudes in a LUT, Beer's-law composite",
-       "lut.file, lut.bake_if_missing, interpolation", make_thesis},
-      {"hoffman-preetham", "Hoffman & Preetham 2002 (constant density)", "",
+       "lut.file, lut.bake_if_missing, interpolation", kAllAtmosphereKeys, make_thesis},
+      {"hoffman-preetham", "Hoffman & Preetham 2002 (constant density)", "", kHoffmanPreethamKeys,
        [](const ModelBuildOptions& o) { return make_hoffman_preetham_model(o.atmosphere); }},
-      {"nielsen", "Nielsen 2003 (altitude-dependent optical depths)", "",
+      {"nielsen", "Nielsen 2003 (altitude-dependent optical depths)", "", kNielsenKeys,
        [](const ModelBuildOptions& o) { return make_nielsen_model(o.atmosphere); }},
-      {"preetham", "Preetham, Shirley & Smits 1999 (ground-level sky) with its aerial perspective", "",
+      {"preetham", "Preetham, Shirley & Smits 1999 (ground-level sky) with its aerial perspective", "", kPreethamKeys,
        [](const ModelBuildOptions& o) { return make_preetham_model(o.atmosphere); }},
-      {"none", "no atmosphere: the object colour, black sky (the speed floor)", "",
+      {"none", "no atmosphere: the object colour, black sky (the speed floor)", "", kNoAtmosphereKeys,
        [](const ModelBuildOptions&) { return make_none_model(); }},
       // Names of the contract that this build does not have yet: refused as such, not as unknown.
-      {"precomputed", "reference physics precomputed into tables (not in this build)", "", {}},
-      {"hosek-wilkie", "Hosek & Wilkie 2012 (ground-level sky, CIE XYZ data) with Preetham's aerial perspective", "",
+      {"precomputed", "reference physics precomputed into tables (not in this build)", "", kAllAtmosphereKeys, {}},
+      {"hosek-wilkie", "Hosek & Wilkie 2012 (ground-level sky, CIE XYZ data) with Preetham's aerial perspective", "", kPreethamKeys,
        [](const ModelBuildOptions& o) { return make_hosek_wilkie_model(o.atmosphere); }},
-      {"cie-clear", "CIE S 011 standard clear sky (type 12), Preetham's zenith luminance, with Preetham's aerial perspective", "",
+      {"cie-clear", "CIE S 011 standard clear sky (type 12), Preetham's zenith luminance, with Preetham's aerial perspective", "", kPreethamKeys,
        [](const ModelBuildOptions& o) { return make_cie_clear_model(o.atmosphere); }},
-      {"cie-overcast", "Moon & Spencer's overcast sky, Krochmann & Seidl's zenith luminance, haze toward the horizon sky", "",
+      {"cie-overcast", "Moon & Spencer's overcast sky, Krochmann & Seidl's zenith luminance, haze toward the horizon sky", "", kPreethamKeys,
        [](const ModelBuildOptions& o) { return make_cie_overcast_model(o.atmosphere); }},
   };
   return registry;

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/atmosphere/atmosphere_keys.h"
 #include "core/atmosphere/atmosphere_parameters.h"
 #include "core/scene/scene.h"
 #include "core/sky/atmosphere_model.h"
@@ -25,6 +26,8 @@ struct ModelEntry {
   std::string_view name;      // as on the command line and in scenes
   std::string_view summary;   // one line, for --help and error messages
   std::string_view settings;  // the model: keys it reads besides name ("" for none)
+  // The atmosphere: keys it honours (atmosphere_keys.h); the others are ignored, and said to be.
+  AtmosphereKeys honours = kAllAtmosphereKeys;
   // Builds the model; empty for a name of the contract that this build does not have yet.
   std::function<std::unique_ptr<AtmosphereModel>(const ModelBuildOptions&)> make;
   bool available() const { return static_cast<bool>(make); }

@@ -1,1 +1,1 @@
-skyrender_add_gtest(config_tests SOURCES scene_loader_test.cpp LIBS sr_config)
+skyrender_add_gtest(config_tests SOURCES scene_loader_test.cpp atmosphere_block_test.cpp LIBS sr_config sr_atmosphere)
