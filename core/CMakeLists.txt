@@ -8,6 +8,7 @@ add_subdirectory(radiative)    # the spectral multiple-scattering solver        
 add_subdirectory(terrain)      # heightfields: fBm, heightmaps, sampling, normals              (sr_terrain)
 add_subdirectory(scene)        # the Scene value, camera and flight path                       (sr_scene)
 add_subdirectory(config)       # scene YAML -> a validated Scene                               (sr_config)
+add_subdirectory(measured)     # measured sky files for validation and fit-atmosphere          (sr_measured)
 add_subdirectory(sky)          # the model interface, the models, the one model registry      (sr_sky, ...)
 add_subdirectory(bake)         # the offline bake of the thesis LUT (Ceres Perez fits)         (sr_bake)
 add_subdirectory(shade)        # the shared lighting of objects                                (sr_shade)
