@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/commands/bake.h"
+#include "cli/commands/fit_atmosphere.h"
 #include "cli/commands/bench.h"
 #include "cli/commands/diff.h"
 #include "cli/commands/info.h"
@@ -90,6 +91,27 @@ int main(int argc, char** argv) {
   s->add_option("--cache-dir", sky.cache_dir, "Folder of precomputed tables (default: $XDG_CACHE_HOME/skyrender)");
   s->add_option("--out", sky.out_file, "Output CSV")->required();
   s->callback([&] { exit_code = sr::run_sky(sky); });
+
+  // fit-atmosphere -------------------------------------------------------------------------------
+  sr::FitAtmosphereOptions fit;
+  CLI::App* f = app.add_subcommand("fit-atmosphere", "Fit the reference solver's atmosphere to measured sky files (Ceres) and write its "
+                                                      "atmosphere: block, the residuals as comments");
+  f->add_option("measured", fit.measured_files, "Measured sky CSVs of one site, fitted together (sun_zenith_deg= comment; "
+                                                "view_zenith_deg,view_azimuth_deg,Y columns, optional x,y, flags, L360..L830)")
+      ->required();
+  f->add_option("--altitude-m", fit.altitude_m, "Observer altitude above the ground, m (" + sr::format_number(sr::kMinAltitude_m) + ".." +
+                                                    sr::format_number(sr::kMaxAltitude_m) + ")")
+      ->required();
+  f->add_option("--out", fit.out_file, "Output atmosphere YAML (usable with --atmosphere and as a scene's atmosphere: block)")->required();
+  f->add_option("--free", fit.free, "Comma-separated parameters to fit: aerosol_optical_depth_550, angstrom_alpha, "
+                                    "aerosol_single_scattering_albedo, aerosol_g, aerosol_scale_height_m, ozone_column_du, ground_albedo")
+      ->capture_default_str();
+  f->add_option("--sun-exclude-deg", fit.sun_exclude_deg, "Leave out directions closer to the sun than this, degrees")->capture_default_str();
+  f->add_option("--report", fit.report_file, "Per-sample CSV: measured and fitted luminance, relative error, chromaticity");
+  f->add_option("--atmosphere", fit.atmosphere_file, "Atmosphere YAML holding the keys that stay fixed and the first guess of the free ones "
+                                                     "(default: the reference atmosphere)");
+  f->add_option("--cache-dir", fit.cache_dir, "Folder of precomputed tables (default: $XDG_CACHE_HOME/skyrender)");
+  f->callback([&] { exit_code = sr::run_fit_atmosphere(fit); });
 
   // bench ----------------------------------------------------------------------------------------
   sr::BenchCommandOptions bench;

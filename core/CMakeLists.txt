@@ -15,4 +15,5 @@ add_subdirectory(shade)        # the shared lighting of objects                 
 add_subdirectory(output)       # EXR / PNG (OCIO) writers, fps.csv, run.json                   (sr_output)
 add_subdirectory(render)       # frame plan, ray cast -> shade -> write, the sequence          (sr_render)
 add_subdirectory(compare)      # CIELAB, CIEDE2000, image diffs, false colour                  (sr_compare)
+add_subdirectory(fit)          # fit-atmosphere: the solver's atmosphere fitted to measured skies (sr_fit)
 add_subdirectory(bench_suite)  # `skyrender bench`: speed against error                        (sr_bench_suite)

@@ -39,7 +39,7 @@ function(skyrender_add_gtest name)
 endfunction()
 
 # One folder per area of the code, mirroring core/ (and raytrace/, cli/), then the end-to-end ones.
-foreach(_area common spectral atmosphere radiative terrain raytrace scene config measured sky bake shade render output compare
+foreach(_area common spectral atmosphere radiative terrain raytrace scene config measured fit sky bake shade render output compare
         bench_suite cli pipeline golden bad-inputs fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_area}/CMakeLists.txt)
     add_subdirectory(${_area})

@@ -20,7 +20,7 @@ namespace skyrender {
 namespace {
 
 // Contract commands and options not in this build (docs/spec/cli.md; the issues that build them).
-const std::set<std::string> kNotYetBuilt = {"fit-atmosphere"};
+const std::set<std::string> kNotYetBuilt = {};
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);

@@ -1,0 +1,2 @@
+atmosphere:
+  aerosol_single_scattering_albedo: 1.5

@@ -1,0 +1,2 @@
+turbidity: 2
+aerosol_optical_depth_550: 0.1

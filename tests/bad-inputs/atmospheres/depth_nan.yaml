@@ -1,0 +1,1 @@
+aerosol_optical_depth_550: .nan

@@ -1,0 +1,2 @@
+turbidity: 2
+aerosol_gg: 0.7
