@@ -3,7 +3,7 @@
 
     python3 scripts/validate_measured.py OUT_DIR [SCAN.csv ...] [--models LIST]
             [--turbidity T[,T...] | --atmosphere FILE.yaml [--atmosphere ...]]
-            [--altitude-m 250] [--sun-exclude-deg 10] [--skyrender build/skyrender] [--lut FILE]
+            [--altitude-m 0] [--sun-exclude-deg 10] [--skyrender build/skyrender] [--lut FILE]
 
 For each measured sky file (default: the four scans of data/measured-sky/; the format is the
 measured sky file of docs/spec/cli.md, `fit-atmosphere`), each model (default: reference, thesis,
@@ -36,8 +36,10 @@ OUT_DIR/samples.csv (every used and left-out sample with both luminances), OUT_D
 luminance against azimuth, one panel a ring), and prints the markdown tables for
 docs/validation.md on stdout (progress and skips go to stderr).
 
-Observer altitude: the scans were taken about 250 m above sea level (data/measured-sky/README.md;
-the data do not state it), hence --altitude-m 250: the models' ground is the observer's.
+Observer altitude: 0 (the default): the models' ground is the site's ground, so the aerosol
+column above the observer is the model's whole column, as a sun photometer at the site measures
+it (the site is about 250 m above sea level; --altitude-m 250 puts the observer above 19 % of the
+reference aerosol instead; docs/validation.md).
 matplotlib and numpy are installed with pip (scripts/requirements.txt) when missing.
 """
 import argparse
@@ -396,7 +398,7 @@ def main():
     ap.add_argument("--models", default=",".join(MODELS), help="comma-separated model names")
     ap.add_argument("--turbidity", default=None, help="comma-separated turbidities, one comparison each (default 1.5)")
     ap.add_argument("--atmosphere", action="append", default=[], help="atmosphere file for `skyrender sky --atmosphere` (repeatable)")
-    ap.add_argument("--altitude-m", type=float, default=250.0, help="observer altitude above the models' ground, m (default 250: the scans' site)")
+    ap.add_argument("--altitude-m", type=float, default=0.0, help="observer altitude above the models' ground, m (default 0: the models' ground is the site's)")
     ap.add_argument("--sun-exclude-deg", type=float, default=10.0, help="leave out directions closer to the sun (default 10)")
     ap.add_argument("--skyrender", default=os.path.join(REPO, "build", "skyrender"), help="the executable (default build/skyrender)")
     ap.add_argument("--lut", default="", help="LUT file for thesis (default: skyrender's)")

@@ -61,9 +61,9 @@ const FitParameterInfo& info(FitParameter p) {
 // The modelled sky at every sample for one atmosphere and table resolution.
 class SkyEvaluator {
  public:
-  SkyEvaluator(const AtmosphereFitOptions& o) : o_(o) {
-    for (std::size_t s = 0; s < o.skies.size(); ++s)
-      for (const MeasuredSample& m : o.skies[s].samples) samples_.push_back({static_cast<int>(s), &m});
+  SkyEvaluator(const std::vector<MeasuredSky>& skies, double altitude_m) : skies_(skies), altitude_m_(altitude_m) {
+    for (std::size_t s = 0; s < skies.size(); ++s)
+      for (const MeasuredSample& m : skies[s].samples) samples_.push_back({static_cast<int>(s), &m});
   }
   std::size_t sample_count() const { return samples_.size(); }
   bool spectral(std::size_t i) const { return samples_[i].sample->radiance.has_value(); }
@@ -75,12 +75,12 @@ class SkyEvaluator {
     settings.resolution_scale = resolution_scale;
     settings.cache_dir = cache_dir;
     const ReferenceSolver solver(Atmosphere(a), settings);
-    const double r = a.ground_radius_m + o_.altitude_m;
+    const double r = a.ground_radius_m + altitude_m_;
     std::vector<Spectrum> out(samples_.size());
     // Each sample writes its own slot: the result does not depend on scheduling.
     tbb::parallel_for(std::size_t{0}, samples_.size(), [&](std::size_t i) {
       const MeasuredSample& m = *samples_[i].sample;
-      const double th = m.view_zenith_deg * kDegToRad, ts = o_.skies[samples_[i].sky].sun_zenith_deg * kDegToRad;
+      const double th = m.view_zenith_deg * kDegToRad, ts = skies_[samples_[i].sky].sun_zenith_deg * kDegToRad;
       const double mu = std::cos(th), mu_s = std::cos(ts);
       const double nu = mu * mu_s + std::sin(th) * std::sin(ts) * std::cos(m.view_azimuth_deg * kDegToRad);
       out[i] = solver.sky_radiance(r, mu, mu_s, nu);
@@ -126,7 +126,8 @@ class SkyEvaluator {
     int sky;
     const MeasuredSample* sample;
   };
-  const AtmosphereFitOptions& o_;
+  const std::vector<MeasuredSky>& skies_;
+  double altitude_m_;
   std::vector<Entry> samples_;
 };
 
@@ -281,10 +282,16 @@ FitFigures fit_figures(const std::vector<SampleResidual>& residuals, int sky) {
   return f;
 }
 
+std::vector<SampleResidual> evaluate_skies(const std::vector<MeasuredSky>& skies, double altitude_m, const AtmosphereParameters& atmosphere,
+                                           double resolution_scale, const std::string& cache_dir) {
+  const SkyEvaluator sky(skies, altitude_m);
+  return sky.sample_residuals(sky.spectra(atmosphere, resolution_scale, cache_dir));
+}
+
 AtmosphereFitResult fit_atmosphere(const AtmosphereFitOptions& o) {
   if (o.skies.empty()) throw InputError("fit-atmosphere: no measured skies");
   if (o.free.empty()) throw InputError("--free: no parameter to fit");
-  const SkyEvaluator sky(o);
+  const SkyEvaluator sky(o.skies, o.altitude_m);
   std::vector<double> x;
   for (FitParameter p : o.free) {
     const FitParameterInfo& in = info(p);

@@ -13,10 +13,13 @@
 // the trial atmosphere, seconds at full resolution). The search runs on cheaper tables
 // (`search_resolution_scale`, 0.5: every table axis and quadrature halved), with forward
 // differences of a 2 % step (the solver's answers are smooth on that scale, not on 1e-6: its ray
-// steps move with the extinction); the result is then polished by at most `full_iterations`
-// iterations at full resolution, the tables of the last one kept in the cache for the commands
-// that use the fitted atmosphere. The report says how far the search setting's sky is from the
-// full one's at the fitted atmosphere.
+// steps move with the extinction); the residuals are then those of the full-resolution tables at
+// the result (kept in the cache for the commands that use the fitted atmosphere), optionally after
+// `full_iterations` more iterations at full resolution. The report says how far the search
+// setting's sky is from the full one's at the fitted atmosphere: 0.24 % RMS in luminance on the
+// four shared scans, so the default does no full-resolution iteration (on the shared scans two of
+// them took 15 full evaluations, 5 times the search's time, and changed the figures by less than
+// that).
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,7 +57,7 @@ struct AtmosphereFitOptions {
   std::vector<FitParameter> free = default_free_parameters();
   double search_resolution_scale = 0.5;
   int search_iterations = 25;
-  int full_iterations = 2;
+  int full_iterations = 0;
   double full_resolution_scale = 1.0;  // the solver's own setting; tests use cheaper tables
   std::string cache_dir;               // for the full-resolution tables ("" none)
 };
@@ -87,6 +90,12 @@ struct AtmosphereFitResult {
 };
 
 AtmosphereFitResult fit_atmosphere(const AtmosphereFitOptions& options);
+
+// The model's luminance and chromaticity at every sample of `skies` for one atmosphere (solver
+// tables at `resolution_scale`, read from and stored in `cache_dir` when not empty): how a fitted
+// atmosphere predicts other scans.
+std::vector<SampleResidual> evaluate_skies(const std::vector<MeasuredSky>& skies, double altitude_m, const AtmosphereParameters& atmosphere,
+                                           double resolution_scale, const std::string& cache_dir);
 
 // The figures of given samples (Y, xy from the model; the measured ones from each sample).
 FitFigures fit_figures(const std::vector<SampleResidual>& residuals, int sky = -1);

@@ -61,7 +61,8 @@ TEST(AtmosphereFit, RecoversAKnownAtmosphereFromItsOwnSky) {
   truth.angstrom_alpha = 1.0;
   truth.aerosol_single_scattering_albedo = 0.85;
   truth.aerosol_g = 0.7;
-  constexpr double kScale = 0.5;  // the fit's own tables: the truth is exactly representable
+  // Coarse tables (a third of every axis): the fit's own, so the truth is exactly representable.
+  constexpr double kScale = 0.35;
   AtmosphereFitOptions o;
   o.skies = {synthetic_sky(truth, 35.0, 250.0, kScale), synthetic_sky(truth, 60.0, 250.0, kScale)};
   o.altitude_m = 250.0;
@@ -80,6 +81,32 @@ TEST(AtmosphereFit, RecoversAKnownAtmosphereFromItsOwnSky) {
   // The fixed keys stay the start's.
   EXPECT_EQ(r.atmosphere.ozone_column_du, AtmosphereParameters{}.ozone_column_du);
   EXPECT_EQ(r.atmosphere.aerosol_scale_height_m, AtmosphereParameters{}.aerosol_scale_height_m);
+}
+
+// The shared scans (one clear day, sun zenith 49 to 21 deg): an atmosphere fitted on the 09:30,
+// 10:30 and 11:45 scans predicts the 12:45 one. Bounds: luminance RMS 10 % and |dxy| median 0.01
+// (the targets), shape RMS 10 % (its target is 7 %, which the fitted scans themselves miss:
+// 6-9 %, docs/validation.md). The search's tables (resolution 0.5) are 0.24 % from the full ones
+// in luminance there, so the fit here is the search alone; the prediction uses full tables.
+TEST(AtmosphereFit, ThreeScansPredictTheFourth) {
+  const std::string dir = std::string(SKYRENDER_SOURCE_DIR) + "/data/measured-sky/";
+  AtmosphereFitOptions o;
+  for (const char* scan : {"kider_2013-05-27_0930.csv", "kider_2013-05-27_1030.csv", "kider_2013-05-27_1145.csv"})
+    o.skies.push_back(without_sun_neighbourhood(read_measured_sky(dir + scan), 10.0));
+  o.altitude_m = 0.0;
+  o.full_resolution_scale = 0.5;
+  const AtmosphereFitResult r = fit_atmosphere(o);
+  const std::vector<MeasuredSky> held_out = {without_sun_neighbourhood(read_measured_sky(dir + "kider_2013-05-27_1245.csv"), 10.0)};
+  const FitFigures f = fit_figures(evaluate_skies(held_out, 0.0, r.atmosphere, 1.0, ""));
+  std::printf("fitted on three: tau %.4f alpha %.3f albedo %.3f g %.3f (%d evaluations; fitted scans: RMS %.1f %%, shape %.1f %%)\n"
+              "12:45 predicted: %d samples, luminance RMS %.2f %%, shape RMS %.2f %%, |dxy| median %.4f, zenith %.3f\n",
+              aerosol_optical_depth_550(r.atmosphere), r.atmosphere.angstrom_alpha, r.atmosphere.aerosol_single_scattering_albedo,
+              r.atmosphere.aerosol_g, r.search_evaluations, 100 * r.all.luminance_rms, 100 * r.all.shape_rms, f.samples,
+              100 * f.luminance_rms, 100 * f.shape_rms, f.dxy_median, f.zenith_ratio);
+  EXPECT_EQ(f.samples, 78);
+  EXPECT_LT(f.luminance_rms, 0.10);
+  EXPECT_LT(f.shape_rms, 0.10);
+  EXPECT_LT(f.dxy_median, 0.01);
 }
 
 }  // namespace
