@@ -40,7 +40,7 @@ endfunction()
 
 # One folder per area of the code, mirroring core/ (and raytrace/, cli/), then the end-to-end ones.
 foreach(_area common spectral atmosphere radiative terrain raytrace scene config sky bake shade render output compare
-        bench_suite cli pipeline golden bad-inputs fuzz)
+        bench_suite cli pipeline golden bad-inputs fuzz farm)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_area}/CMakeLists.txt)
     add_subdirectory(${_area})
   endif()
