@@ -35,16 +35,22 @@ if ! [[ $shards =~ ^[1-9][0-9]*$ ]] || [ "$task" -ge "$shards" ]; then
 fi
 threads=${SLURM_CPUS_PER_TASK:-1}
 
+# skyrender runs in the batch step itself (one process per task; srun would answer a SIGTERM by
+# killing its step, not by passing it on). USR1 (the time limit is near) and TERM (scancel, the
+# limit itself) are passed on to skyrender as SIGTERM: it finishes the frame it is on, writes its
+# logs and exits 143, while this script waits for it.
 near_limit=0
-step=
-trap 'near_limit=1; if [ -n "$step" ]; then kill -TERM "$step" 2>/dev/null || true; fi' USR1
-srun --ntasks=1 --cpus-per-task="$threads" "${SKYRENDER:-skyrender}" render "$scene" \
-  --shard "$task/$shards" --threads "$threads" --out "$out" --resume "$@" &
-step=$!
-# wait returns early when USR1 arrives: wait again until the step has exited, then take its code.
-while kill -0 "$step" 2>/dev/null; do wait "$step" 2>/dev/null || true; done
+pid=
+stop() { if [ -n "$pid" ]; then kill -TERM "$pid" 2>/dev/null || true; fi; }
+trap 'near_limit=1; stop' USR1
+trap stop TERM
+"${SKYRENDER:-skyrender}" render "$scene" --shard "$task/$shards" --threads "$threads" \
+  --out "$out" --resume "$@" &
+pid=$!
+# wait returns early when a trapped signal arrives: wait again until skyrender has exited.
+while kill -0 "$pid" 2>/dev/null; do wait "$pid" 2>/dev/null || true; done
 code=0
-wait "$step" || code=$?
+wait "$pid" || code=$?
 # 143: skyrender stopped on SIGTERM after a complete frame. Requeued, the task resumes after it.
 if [ "$near_limit" -eq 1 ] && [ "$code" -eq 143 ]; then
   scontrol requeue "${SLURM_ARRAY_JOB_ID}_${task}"

@@ -64,7 +64,7 @@ cleanup() {
       [ -f "$log" ] && { echo "--- $log (last lines)"; tail -n 15 "$log"; } >&2
     done
   fi
-  rm -rf "$tmp"
+  [ -n "${KEEP_TMP:-}" ] || rm -rf "$tmp"
   exit "$code"
 }
 trap cleanup EXIT
@@ -99,7 +99,7 @@ SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
-AuthInfo=socket=$socket
+AuthInfo=socket=$socket,cred_expire=5
 CredType=cred/munge
 StateSaveLocation=$tmp/state
 SlurmdSpoolDir=$tmp/spool
@@ -113,6 +113,7 @@ JobAcctGatherType=jobacct_gather/none
 AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/none
 SchedulerType=sched/builtin
+SchedulerParameters=sched_interval=1
 SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 MpiDefault=none
@@ -208,37 +209,61 @@ n=$(check_frames "$tmp/out/array")
 [ "$n" -eq $((2 * frames)) ] || fail "the array wrote $n frame files, not $((2 * frames))"
 say "1. array of $shards tasks: $frames frames, the bytes of the one run ($((($(date +%s%N) - t0) / 1000000)) ms)"
 
-# --- 2. Task 1 cancelled while it renders (after its first frame), then submitted alone again.
-victim=1
-first=$(frame_name "$victim").png
+# --- 2. While the array renders: task 1 is cancelled (scancel) after its first frame and task 2
+# gets the time limit's warning (USR1 to its batch script, as --signal=B:USR1@120 sends it) after
+# its first frame. Task 1 must end CANCELLED with complete frames only, task 2 must requeue itself
+# and resume; then task 1 is submitted alone again and renders only its missing frames.
+victim=1 warned=2
+per_task=$((frames / shards))
+# until_frame JOB TASK: until the task's first frame is written or the task is no longer running.
+until_frame() {
+  local f
+  f=$tmp/out/$out_name/$(frame_name "$2").png
+  for _ in $(seq 6000); do
+    [ -e "$f" ] && return 0
+    [ -z "$(squeue -h -j "$1_$2" 2>/dev/null)" ] && return 0
+    sleep 0.01
+  done
+}
+json_count() { sed -n "s/.*\"$2\": *\\([0-9]*\\).*/\\1/p" "$1"; }
 attempt=0
 while :; do
   attempt=$((attempt + 1))
-  out=$tmp/out/cancel-$attempt
+  out_name=cancel-$attempt
+  out=$tmp/out/$out_name
   t0=$(date +%s%N)
   job=$(submit "$out" "0-$((shards - 1))")
-  for _ in $(seq 6000); do
-    [ -e "$out/$first" ] && break
-    [ -z "$(squeue -h -j "${job}_$victim" 2>/dev/null)" ] && break
-    sleep 0.01
-  done
+  until_frame "$job" "$victim"
   scancel "${job}_$victim"
+  until_frame "$job" "$warned"
+  scancel --batch --signal=USR1 "${job}_$warned" 2>/dev/null || true
   wait_done "$job"
   s=$(task_state "$job" "$victim")
   kept=$(check_frames "$out" "$victim")
-  # A cancel that came after the task's last frame (or before its first) tests no resume:
-  # try again, at most three times.
-  if [ "$s" = CANCELLED ] && [ "$kept" -gt 0 ] && [ "$kept" -lt $((2 * frames / shards)) ]; then break; fi
-  say "attempt $attempt: task $victim ended $s with $kept of its $((2 * frames / shards)) files: cancel again"
-  [ "$attempt" -lt 3 ] || fail "three cancels of task $victim did not land while it rendered its frames"
+  restarts=$(scontrol show job "${job}_$warned" | sed -n 's/.*Restarts=\([0-9]*\).*/\1/p' | head -n 1)
+  skipped_w=$(json_count "$out/run.shard-$warned-of-$shards.json" frames_skipped)
+  # A signal that came after the task's last frame (or before its first) tests no resume: try
+  # again, at most three times.
+  if [ "$s" = CANCELLED ] && [ "$kept" -gt 0 ] && [ "$kept" -lt $((2 * per_task)) ] &&
+    [ "${restarts:-0}" -eq 1 ] && [ "${skipped_w:-0}" -gt 0 ]; then
+    break
+  fi
+  say "attempt $attempt: task $victim ended $s with $kept of its $((2 * per_task)) files, task $warned restarted ${restarts:-?} times and skipped ${skipped_w:-?} frames: again"
+  [ "$attempt" -lt 3 ] || fail "three attempts did not land the signals while tasks $victim and $warned rendered"
 done
 for ((i = 0; i < shards; i++)); do
   [ "$i" -eq "$victim" ] && continue
   s=$(task_state "$job" "$i")
-  [ "$s" = COMPLETED ] || fail "task ${job}_$i ended $s"
+  [ "$s" = COMPLETED ] || fail "task ${job}_$i ended $s (exit $(task_exit "$job" "$i"))"
 done
 [ $((kept % 2)) -eq 0 ] || fail "the cancelled task left a frame with only one of its EXR and PNG"
-say "2. task ${job}_$victim cancelled while rendering: $((kept / 2)) of its $((frames / shards)) frames kept, complete, the one run's bytes"
+rendered_w=$(json_count "$out/run.shard-$warned-of-$shards.json" frames_rendered)
+[ "$rendered_w" -eq $((per_task - skipped_w)) ] ||
+  fail "the requeued task $warned rendered $rendered_w frames after skipping $skipped_w (of $per_task)"
+n=$(check_frames "$out" "$warned")
+[ "$n" -eq $((2 * per_task)) ] || fail "the requeued task $warned left $n of its $((2 * per_task)) frame files"
+say "2. task ${job}_$victim cancelled while rendering: $((kept / 2)) of its $per_task frames kept, complete, the one run's bytes"
+say "   task ${job}_$warned warned of its time limit: requeued itself, resumed (skipped $skipped_w, rendered $rendered_w), the one run's bytes"
 
 job2=$(submit "$out" "$victim")
 wait_done "$job2"
@@ -247,9 +272,9 @@ s=$(task_state "$job2" "$victim")
 n=$(check_frames "$out")
 [ "$n" -eq $((2 * frames)) ] || fail "after the resubmission $n frame files, not $((2 * frames))"
 summary=$out/run.shard-$victim-of-$shards.json
-skipped=$(sed -n 's/.*"frames_skipped": *\([0-9]*\).*/\1/p' "$summary")
-rendered=$(sed -n 's/.*"frames_rendered": *\([0-9]*\).*/\1/p' "$summary")
-[ "$skipped" = $((kept / 2)) ] && [ "$rendered" = $((frames / shards - kept / 2)) ] ||
-  fail "the resubmitted task skipped ${skipped:-?} and rendered ${rendered:-?} frames; expected $((kept / 2)) and $((frames / shards - kept / 2))"
-say "   resubmitted with --resume: skipped $skipped, rendered $rendered; all $frames frames the bytes of the one run ($((($(date +%s%N) - t0) / 1000000)) ms)"
+skipped=$(json_count "$summary" frames_skipped)
+rendered=$(json_count "$summary" frames_rendered)
+[ "$skipped" = $((kept / 2)) ] && [ "$rendered" = $((per_task - kept / 2)) ] ||
+  fail "the resubmitted task skipped ${skipped:-?} and rendered ${rendered:-?} frames; expected $((kept / 2)) and $((per_task - kept / 2))"
+say "   task $victim resubmitted: skipped $skipped, rendered $rendered; all $frames frames the bytes of the one run ($((($(date +%s%N) - t0) / 1000000)) ms)"
 say "PASS in $(($(date +%s) - start_s)) s"
