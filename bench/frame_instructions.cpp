@@ -1,6 +1,6 @@
-// A fixed amount of work for instruction counting (scripts/callgrind.sh): renders the demo scene's
-// first frame N times with one model on one thread, at a given size. Instruction counts from
-// callgrind are repeatable on a noisy machine where times are not.
+// A fixed amount of work for instruction counting (scripts/callgrind.sh): renders the first frame
+// of configs/bench/frame.yaml N times with one model on one thread, at a given size. Instruction
+// counts from callgrind are repeatable on a noisy machine where times are not.
 //   frame_instructions MODEL [FRAMES=2] [WIDTH=320] [HEIGHT=180]
 #include <cstdio>
 #include <cstdlib>
@@ -27,7 +27,7 @@ int main(int argc, char** argv) {
   const int width = argc > 3 ? std::atoi(argv[3]) : 320;
   const int height = argc > 4 ? std::atoi(argv[4]) : 180;
   tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-  const sr::Scene scene = sr::load_scene(std::string(SKYRENDER_SOURCE_DIR) + "/configs/scenes/demo.yaml");
+  const sr::Scene scene = sr::load_scene(std::string(SKYRENDER_SOURCE_DIR) + "/configs/bench/frame.yaml");
   const sr::Heightfield terrain = sr::make_fbm_heightfield(scene.terrain.fbm);
   const auto tracer = sr::TerrainTracer::create(terrain);
   const sr::Lighting lighting = sr::make_reference_lighting(scene.atmosphere, sr::default_cache_dir());

@@ -1,4 +1,4 @@
-// Frame-level benchmarks on the demo scene's first frame at 1280x720 (configs/scenes/demo.yaml).
+// Frame-level benchmarks on the benchmark frame at 1280x720 (configs/bench/frame.yaml's first frame).
 //   BM_RawEmbree16/threads      rtcIntersect16 COHERENT on the renderer's primary rays (4x4 packets)
 //   BM_RaycastPass/threads      the renderer's ray-cast pass (ray generation, packets, the ground
 //                               sphere), shadows off: the same rays, so the ratio of the two rates
@@ -47,7 +47,7 @@ struct Fixture {
   std::vector<sr::RayBatch> packets;  // the primary rays, 4x4 blocks in row-major block order
 
   Fixture() {
-    scene = sr::load_scene(std::string(SKYRENDER_SOURCE_DIR) + "/configs/scenes/demo.yaml");
+    scene = sr::load_scene(std::string(SKYRENDER_SOURCE_DIR) + "/configs/bench/frame.yaml");
     terrain = sr::make_fbm_heightfield(scene.terrain.fbm);
     tracer = sr::TerrainTracer::create(terrain);
     raw = std::make_unique<sr::EmbreeScene>(terrain, sr::TerrainGeometryKind::kTriangles);

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Instruction counts of the per-frame kernels with valgrind's callgrind: stable on a noisy machine
 # where times are not. For each model, the instructions executed inside FrameRenderer::render
-# (ray cast + shade, one thread) for FRAMES frames of the demo scene at WxH, and their ratio to
-# `none`. The counts include the first frame's per-frame set-up (prepare); later frames reuse it.
+# (ray cast + shade, one thread) for FRAMES frames of configs/bench/frame.yaml at WxH, and their
+# ratio to `none`. The counts include the first frame's per-frame set-up (prepare); later frames reuse it.
 #   scripts/callgrind.sh [FRAMES=2] [W=320] [H=180] [MODELS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The models' kernels give the same bits four lanes wide (SSE2) and eight lanes wide (AVX2): render
-# the demo's first frame with every analytic model and the thesis model in build/ (Release; eight
-# lanes where the machine has AVX2) and in build-asan/ (scripts/test-sanitize.sh: four lanes) and
-# compare the files byte for byte. Run after both suites (.ci/run). Exit 1 on a difference.
+# the golden scene tests/golden/scenes/low_sun.yaml (terrain, sky and a low sun; small terrain, so
+# that the set-up stays cheap under the sanitizers) at 320x180 with four models in build/
+# (Release; eight lanes where the machine has AVX2) and in build-asan/ (scripts/test-sanitize.sh:
+# four lanes) and compare the files byte for byte. Run after both suites (.ci/run). Exit 1 on a
+# difference.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 out="$(mktemp -d)"
@@ -10,7 +12,7 @@ trap 'rm -rf "$out"' EXIT
 status=0
 for model in thesis nielsen preetham hoffman-preetham; do
   for build in build build-asan; do
-    ASAN_OPTIONS=detect_leaks=0 "$root/$build/skyrender" render "$root/configs/scenes/demo.yaml" --frames 0:1 \
+    ASAN_OPTIONS=detect_leaks=0 "$root/$build/skyrender" render "$root/tests/golden/scenes/low_sun.yaml" \
       --width 320 --height 180 --model "$model" --out "$out/$build-$model" >"$out/log" 2>&1 || { cat "$out/log" >&2; exit 1; }
   done
   for file in frame_00000.exr frame_00000.png; do

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Model frame ratios to `none`, interleaved: each round runs every model's BM_Frame/<model>/<threads>
-# (bench/render_bench.cpp: the demo's first frame, 1280x720, shadows on, no rebuild) once, in one
-# process, so that the machine's drifts (a `none` frame varies 81-90 ms between runs minutes apart
-# here) hit all models of a round alike; the ratio is taken per round and its median reported.
+# (bench/render_bench.cpp: configs/bench/frame.yaml's first frame, 1280x720, shadows on, no
+# rebuild) once, in one process, so that the machine's drifts (a `none` frame varies 81-90 ms
+# between runs minutes apart here) hit all models of a round alike; the ratio is taken per round and its median reported.
 #   THREADS=1 ROUNDS=7 scripts/frame_ratios.sh   (BIN= another render_bench)
 set -euo pipefail
 cd "$(dirname "$0")/.."

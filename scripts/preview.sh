@@ -9,6 +9,10 @@
 #   scripts/preview.sh [--frame N] --still OUT.png DIR1 [DIR2 ...]
 #       one frame (default: the middle one) of each folder, labelled, in rows of three, as a
 #       256-colour PNG: the README's stills of the demo and of the models side by side
+#   scripts/preview.sh [--width W] --sheet OUT.png DIR
+#       a contact sheet of one sequence: its first, middle and last frames in a row, each W pixels
+#       wide (default 480), labelled with its flight time and the observer's altitude (from the
+#       frame's EXR, else its number), as a 256-colour PNG (scripts/demo.sh, the README's sheet)
 #
 # H.264 (libx264, yuv420p, CRF 18), at the sequence's frame rate: --fps, else run.json's "fps"
 # (or "flight_fps"), else 24. Frames are taken in name order, so ranges and shards with gaps play
@@ -17,7 +21,7 @@
 set -euo pipefail
 
 usage() {
-  sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//' >&2
+  sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//' >&2
   exit 2
 }
 die() {
@@ -64,12 +68,16 @@ FPS=""
 FRAME=""
 SIDE=0
 STILL=0
+SHEET=0
+WIDTH=480
 ARGS=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --fps) [ $# -ge 2 ] || usage; FPS="$2"; shift 2 ;;
     --side-by-side) SIDE=1; shift ;;
     --still) STILL=1; shift ;;
+    --sheet) SHEET=1; shift ;;
+    --width) [ $# -ge 2 ] || usage; WIDTH="$2"; shift 2 ;;
     --frame) [ $# -ge 2 ] || usage; FRAME="$2"; shift 2 ;;
     -h|--help) usage ;;
     -*) die "unknown option $1" ;;
@@ -78,7 +86,8 @@ while [ $# -gt 0 ]; do
 done
 if [ -n "$FPS" ] && ! [[ "$FPS" =~ ^[0-9]+([.][0-9]+)?$ ]]; then die "--fps $FPS: expected a positive number"; fi
 
-[ "$SIDE" -eq 1 ] && [ "$STILL" -eq 1 ] && die "give --side-by-side or --still, not both"
+[ $((SIDE + STILL + SHEET)) -le 1 ] || die "give one of --side-by-side, --still and --sheet"
+if ! [[ "$WIDTH" =~ ^[1-9][0-9]*$ ]] || [ "$WIDTH" -gt 4096 ]; then die "--width $WIDTH: expected a number of pixels, 1..4096"; fi
 if [ -n "$FRAME" ] && ! [[ "$FRAME" =~ ^[0-9]+$ ]]; then die "--frame $FRAME: expected a frame number"; fi
 
 # "[i:v]...[vi];" label chain of panel i: even height, the model's name when drawtext exists.
@@ -107,6 +116,56 @@ find_drawtext() {
   [ "$drawtext" -eq 0 ] && echo "preview.sh: this ffmpeg has no drawtext filter: panels are not labelled" >&2
   return 0
 }
+
+# The label of a frame of a sheet: "t = T s, A km" from its EXR's metadata, else "frame N".
+sheet_label() {
+  local png="$1" exr info t alt
+  exr="${png%.png}.exr"
+  if [ -f "$exr" ] && command -v oiiotool > /dev/null 2>&1; then
+    info="$(oiiotool --info -v "$exr" 2> /dev/null || true)"
+    t="$(sed -n 's/^ *skyrender:time_s: *//p' <<< "$info")"
+    alt="$(sed -n 's/^ *skyrender:observer_altitude_m: *//p' <<< "$info")"
+    if [ -n "$t" ] && [ -n "$alt" ]; then
+      LC_ALL=C printf 't = %.1f s, %.1f km' "$t" "$(LC_ALL=C awk -v a="$alt" 'BEGIN { print a / 1000 }')"
+      return
+    fi
+  fi
+  local n="${png##*frame_}"
+  n="${n%.png}"
+  echo "frame $((10#$n))"
+}
+
+if [ "$SHEET" -eq 1 ]; then
+  [ ${#ARGS[@]} -eq 2 ] || usage
+  OUT="${ARGS[0]}"
+  DIR="${ARGS[1]%/}"
+  check_frames "$DIR"
+  ensure_ffmpeg
+  find_drawtext
+  frames=("$DIR"/frame_*.png)
+  last=$((${#frames[@]} - 1))
+  picks=(0 $((last / 2)) "$last")
+  inputs=()
+  filter=""
+  for i in 0 1 2; do
+    f="${frames[${picks[$i]}]}"
+    inputs+=(-i "$f")
+    filter+="[$i:v]scale=$WIDTH:-2"
+    if [ "$drawtext" -eq 1 ]; then
+      label="$(sheet_label "$f")"
+      filter+=",drawtext=${font}text='${label//:/\\:}':x=8:y=8:fontsize=h/14:fontcolor=white:box=1:boxcolor=black@0.5:boxborderw=5"
+    fi
+    filter+="[v$i];"
+  done
+  filter+="[v0][v1][v2]hstack=inputs=3,split[g1][g2];[g1]palettegen=max_colors=256[pal];[g2][pal]paletteuse=dither=sierra2_4a[out]"
+  tmp="$(dirname "$OUT")/.$(basename "$OUT").tmp-$$.png"
+  trap 'rm -f "$tmp"' EXIT
+  ffmpeg -hide_banner -loglevel error -y "${inputs[@]}" -filter_complex "$filter" -map "[out]" -frames:v 1 "$tmp"
+  mv -f "$tmp" "$OUT"
+  trap - EXIT
+  echo "preview.sh: $OUT (frames ${picks[*]} of $DIR)"
+  exit 0
+fi
 
 if [ "$STILL" -eq 1 ]; then
   [ ${#ARGS[@]} -ge 2 ] || usage
