@@ -4,9 +4,10 @@
 # key (no systemd, nothing of the machine's /etc/slurm or /etc/munge is used or changed).
 #   1. a 24-frame flight (320x180, thesis) submitted as an array of 4 tasks gives exactly the bytes
 #      of one `skyrender render` of the same flight;
-#   2. a task cancelled (scancel) while it renders leaves only complete frames, and submitted again
-#      alone (the job script always passes --resume) renders only its missing frames: the bytes of
-#      the one run again.
+#   2. in a second array, a task cancelled (scancel) while it renders leaves only complete frames,
+#      and submitted again alone (the job script always passes --resume) renders only its missing
+#      frames; a task warned of its time limit (USR1 to its batch script, as --signal=B:USR1@120
+#      sends it) requeues itself and resumes; all frames are the bytes of the one run again.
 # Usage: slurm_test.sh SKYRENDER. Installs slurm-wlm and munge from apt when missing
 # (scripts/install-deps.sh). Exit 0 pass, 1 fail, 77 skip (ctest SKIP_RETURN_CODE), with the
 # reason on stderr: not root and no passwordless sudo, the packages cannot be installed, or the
