@@ -89,7 +89,10 @@ for _ in $(seq 50); do [ -S "$socket" ] && break; sleep 0.1; done
 # --- slurm.conf: one node (this host, 127.0.0.1) with the machine's CPUs, one partition; no
 # accounting, no cgroups (process tracking by /proc).
 node=$(hostname -s)
-cpus=$(nproc)
+# The CPUs slurmd itself detects (a node configured with more is drained); config_overrides keeps
+# the node up whatever it detects.
+cpus=$(slurmd -C 2>/dev/null | sed -n 's/.* CPUs=\([0-9]*\).*/\1/p' | head -n 1)
+[ -n "$cpus" ] && [ "$cpus" -ge 1 ] || cpus=$(nproc)
 ctld_port=$(free_port)
 slurmd_port=$(free_port)
 cat >"$tmp/slurm.conf" <<EOF
@@ -120,6 +123,7 @@ SelectTypeParameters=CR_CPU
 MpiDefault=none
 SwitchType=switch/none
 ReturnToService=2
+SlurmdParameters=config_overrides
 KillWait=5
 MinJobAge=600
 NodeName=$node NodeAddr=127.0.0.1 CPUs=$cpus State=UNKNOWN
