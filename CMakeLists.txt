@@ -68,6 +68,10 @@ endforeach()
 
 # Debian bug 2: OpenColorIO 2.1's CMake config sits in share/cmake/ (never found) and computes a
 # wrong prefix when pointed at; pkg-config works. Keep the CONFIG attempt for other systems.
+# libdeflate (Debian libdeflate-dev) compresses the PNGs: 2x faster than zlib at level 1 and a
+# smaller file (docs/performance.md, "Writing").
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate>=1.10)
 find_package(OpenColorIO 2.1 CONFIG QUIET)
 if(NOT OpenColorIO_FOUND)
   find_package(PkgConfig REQUIRED)

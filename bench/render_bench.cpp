@@ -9,7 +9,9 @@
 //   BM_Frame/model/threads      ray cast + shade of a whole frame with each model (shadows on),
 //                               counters raycast_ms and shade_ms; ratio to `none` from one run
 //                               (on a shared machine compare the CPU column of /1: all the work)
-//   BM_WriteExr, BM_WritePng    the writers (PNG includes the OCIO encode)
+//   BM_WriteExr/compression     the EXR writer on the demo's first frame (thesis), one thread
+//   BM_DisplayEncode/table|exact the display encode (core/output/display_encoder.h), one thread
+//   BM_WritePng/level           the PNG writer of its display values (libdeflate)
 // Run: build/bench/render_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 #include <embree3/rtcore.h>
@@ -170,24 +172,58 @@ void BM_Frame(benchmark::State& state, const std::string& model_name) {
   state.counters["shade_ms"] = shade_ms / double(state.iterations());
 }
 
-void BM_WriteExr(benchmark::State& state) {
-  sr::FrameImage image(Fixture::kWidth, Fixture::kHeight);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = sr::Rgb(float(i % 977) * 7.0f, 2000.0f, float(i % 311) * 11.0f);
+// The demo's first frame rendered with `thesis` (what a flight writes), for the writers.
+const sr::FrameImage& rendered_frame() {
+  static const sr::FrameImage image = [] {
+    Fixture& f = fixture();
+    sr::FrameRenderer renderer(Fixture::kWidth, Fixture::kHeight, &f.terrain, f.tracer.get(), *f.lighting, true, sr::Rgb(0.1f));
+    sr::ModelBuildOptions build;
+    build.atmosphere = f.scene.atmosphere;
+    const auto model = sr::make_model("thesis", build);
+    sr::FrameImage im;
+    renderer.render(f.setup, *model, im);
+    return im;
+  }();
+  return image;
+}
+
+// EXR of the rendered frame, one thread, by compression; counter: the file's bytes.
+void BM_WriteExr(benchmark::State& state, const std::string& compression) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+  const sr::FrameImage& image = rendered_frame();
   const auto path = std::filesystem::temp_directory_path() / "skyrender_bench.exr";
-  for (auto _ : state) sr::write_exr(path.string(), image, {}, "piz");
+  const double cpu0_ms = process_cpu_ms();
+  for (auto _ : state) sr::write_exr(path.string(), image, {}, compression);
+  state.counters["cpu_all_ms"] = (process_cpu_ms() - cpu0_ms) / double(state.iterations());
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
   std::filesystem::remove(path);
 }
 
-void BM_WritePng(benchmark::State& state) {
-  sr::FrameImage image(Fixture::kWidth, Fixture::kHeight);
-  for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = sr::Rgb(float(i % 977) * 7.0f, 2000.0f, float(i % 311) * 11.0f);
+// The display encode of the rendered frame, one thread: the table or every pixel through OCIO.
+void BM_DisplayEncode(benchmark::State& state, bool exact) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, 1);
+  const sr::FrameImage& image = rendered_frame();
   const sr::DisplayEncoder encoder("", "sRGB", "Tone-mapped");
   std::vector<std::uint8_t> rgb8;
-  const auto path = std::filesystem::temp_directory_path() / "skyrender_bench.png";
+  const double cpu0_ms = process_cpu_ms();
   for (auto _ : state) {
-    encoder.encode(image, sr::DisplayEncoder::exposure_scale_for_ev100(12), rgb8);
-    sr::write_png(path.string(), image.width, image.height, rgb8, {}, 1);
+    if (exact) encoder.encode_exact(image, sr::DisplayEncoder::exposure_scale_for_ev100(12), rgb8);
+    else encoder.encode(image, sr::DisplayEncoder::exposure_scale_for_ev100(12), rgb8);
   }
+  state.counters["cpu_all_ms"] = (process_cpu_ms() - cpu0_ms) / double(state.iterations());
+}
+
+// The PNG of the rendered frame's display values (libdeflate, level 1); counter: the file's bytes.
+void BM_WritePng(benchmark::State& state) {
+  const sr::FrameImage& image = rendered_frame();
+  const sr::DisplayEncoder encoder("", "sRGB", "Tone-mapped");
+  std::vector<std::uint8_t> rgb8;
+  encoder.encode(image, sr::DisplayEncoder::exposure_scale_for_ev100(12), rgb8);
+  const auto path = std::filesystem::temp_directory_path() / "skyrender_bench.png";
+  const double cpu0_ms = process_cpu_ms();
+  for (auto _ : state) sr::write_png(path.string(), image.width, image.height, rgb8, {}, static_cast<int>(state.range(0)));
+  state.counters["cpu_all_ms"] = (process_cpu_ms() - cpu0_ms) / double(state.iterations());
+  state.counters["bytes"] = static_cast<double>(std::filesystem::file_size(path));
   std::filesystem::remove(path);
 }
 
@@ -201,6 +237,14 @@ BENCHMARK_CAPTURE(BM_Frame, nielsen, std::string("nielsen"))->Arg(1)->Arg(2)->Un
 BENCHMARK_CAPTURE(BM_Frame, preetham, std::string("preetham"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_Frame, thesis, std::string("thesis"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_Frame, reference, std::string("reference"))->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
-BENCHMARK(BM_WriteExr)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteExr, none, std::string("none"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteExr, rle, std::string("rle"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteExr, zips, std::string("zips"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteExr, zip, std::string("zip"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteExr, zip1, std::string("zip:1"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteExr, piz, std::string("piz"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteExr, dwaa, std::string("dwaa"))->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DisplayEncode, table, false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_DisplayEncode, exact, true)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WritePng)->Arg(1)->Arg(3)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -8,7 +8,7 @@ output:
   formats: [exr, png]         # exr: scene-linear half float + metadata; png: display-referred (OCIO)
   width: 1280                 # pixels, 1..16384 (and at most 8192*8192 pixels in all)
   height: 720
-  exr_compression: piz        # none, piz, zip, zips, rle, dwaa, b44 (piz: fast and lossless)
+  exr_compression: zip        # none, piz, zip, zips, rle, dwaa, b44 (zip, zips: zlib at level 1; zip: lossless, the smallest lossless file for the least CPU on rendered frames; dwaa, b44 lossy)
   png_compression_level: 1    # 0..9 (1: fast, about 28 % bigger than 6)
   aovs: []                    # EXR layers beside the beauty R,G,B (overridden by `render --aovs`; docs/pipeline.md):
                               #   depth (Z: float32, m along the view ray to the hit, +inf for sky), transmittance

@@ -2,8 +2,21 @@
 // DisplayEncoder: scene-linear frames to 8-bit display values through OpenColorIO.
 //   display = OCIO(display, view)( L * exposure_scale ),  exposure_scale = 1 / (1.2 * 2^ev100)
 // then clamped to [0, 1] and quantized by round-to-nearest (no dither: deterministic bytes).
-// The OCIO CPU processor is single-threaded (docs/spec/dependencies.md), so rows are split across TBB threads;
-// each row is independent, so the bytes do not depend on the thread count.
+//
+// Two paths, the same contract:
+//  * exact: every pixel through OCIO's CPU processor (encode_exact). OCIO evaluates the ACES
+//    output transform at ~200-450 ns a pixel on the project's machine (the optimised CPU processor
+//    and an F32 -> UINT8 processor are within 20 % of it, measured, docs/performance.md): 0.2-0.4 s
+//    of CPU a 1280x720 frame.
+//  * table (encode, the default when it passes its check): a 65^3 RGB table of the same OCIO
+//    processor, evaluated once at construction, over a shaper that is the float's own bit pattern
+//    (a piecewise-linear log2: cheap, monotone, exact to invert), read by tetrahedral
+//    interpolation. Inputs outside the table's domain (a channel above kTableMax, below 0, or not
+//    finite) take the exact path. At construction the table is checked against OCIO at points
+//    between its nodes (deterministic, 32768 of them); it is used only if no 8-bit code differs by
+//    more than one there (kMaxTableCodeError), otherwise every pixel goes the exact way.
+// The OCIO CPU processor is single-threaded (docs/spec/dependencies.md), so rows are split across
+// TBB threads; each row is independent, so the bytes do not depend on the thread count.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,9 +36,26 @@ class DisplayEncoder {
   DisplayEncoder(const std::string& config_file, const std::string& display, const std::string& view);
   ~DisplayEncoder();
 
+  // The table path where it passed its check, else the exact one.
   void encode(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8) const;
+  // Every pixel through OCIO.
+  void encode_exact(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8) const;
+
+  // Whether encode() uses the table, and the worst 8-bit code difference to OCIO its check found.
+  bool uses_table() const;
+  double table_check_max_code_error() const;
+  // The fraction of the table's cells whose pixels take the exact path.
+  double table_exact_cell_fraction() const;
 
   static double exposure_scale_for_ev100(double ev100);
+
+  // The table's domain per channel: display-linear [0, kTableMax]; nodes at 0 and then every
+  // 1 / kNodesPerOctave octave of x + kTableMin from kTableMin to kTableMax.
+  static constexpr int kLog2Min = -14, kLog2Max = 7, kNodesPerOctave = 4;
+  static constexpr int kTableSize = (kLog2Max - kLog2Min) * kNodesPerOctave + 1;  // nodes per axis
+  static constexpr float kTableMin = 1.0f / (1 << -kLog2Min);
+  static constexpr float kTableMax = static_cast<float>(1 << kLog2Max) - kTableMin;
+  static constexpr double kMaxTableCodeError = 3.0;
 
  private:
   struct Impl;

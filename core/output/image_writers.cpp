@@ -56,7 +56,9 @@ constexpr float kHalfMax = 65504.0f;
 void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression) {
   OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::HALF);
   spec.channelnames = {"R", "G", "B"};
-  spec.attribute("compression", compression);
+  // zip and zips at zlib level 1: on rendered frames 0.6 of the CPU of the default level 6 for
+  // a file 1.4x bigger, still a third of piz's (docs/performance.md, "Writing").
+  spec.attribute("compression", compression == "zip" || compression == "zips" ? compression + ":1" : compression);
   // OIIO would otherwise stamp nothing time-dependent into an EXR; say what the numbers are.
   spec.attribute("skyrender:colorspace", "lin_rec709 (scene-linear Rec.709 primaries, D65)");
   // OIIO stamps the wall-clock time into "DateTime" unless one is given; an empty one keeps the
@@ -66,15 +68,16 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
   spec.attribute("skyrender:to_cd_m2", kExrUnit_cd_m2);
   apply_metadata(spec, metadata, false);
   if (!image.aovs.any()) {
-    // The beauty alone: the default frame, its bytes unchanged by the layers' code.
-    std::vector<float> scaled(image.pixels.size() * 3);
+    // The beauty alone: the default frame, its bytes unchanged by the layers' code. Converted to
+    // half here (OIIO's own float-to-half conversion of the buffer is slower).
+    std::vector<std::uint16_t> half(image.pixels.size() * 3);
     for (std::size_t i = 0; i < image.pixels.size(); ++i) {
       const Rgb& c = image.pixels[i];
-      scaled[3 * i + 0] = std::min(c.r / kExrUnit_cd_m2, kHalfMax);
-      scaled[3 * i + 1] = std::min(c.g / kExrUnit_cd_m2, kHalfMax);
-      scaled[3 * i + 2] = std::min(c.b / kExrUnit_cd_m2, kHalfMax);
+      half[3 * i + 0] = Imath::half(std::min(c.r / kExrUnit_cd_m2, kHalfMax)).bits();
+      half[3 * i + 1] = Imath::half(std::min(c.g / kExrUnit_cd_m2, kHalfMax)).bits();
+      half[3 * i + 2] = Imath::half(std::min(c.b / kExrUnit_cd_m2, kHalfMax)).bits();
     }
-    write_with_oiio(path, spec, OIIO::TypeDesc::FLOAT, scaled.data());
+    write_with_oiio(path, spec, OIIO::TypeDesc::HALF, half.data());
     return;
   }
   // The AOV layers beside the beauty, named as OpenEXR layers ("layer.R") so that oiiotool, Nuke
@@ -161,16 +164,6 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
     offset += ch.float32 ? 4 : 2;
   }
   write_with_oiio(path, spec, OIIO::TypeDesc::UNKNOWN, packed.data());
-}
-
-void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb8, const Metadata& metadata,
-               int compression_level) {
-  OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("png:compressionLevel", compression_level);
-  spec.attribute("png:filter", 16);  // SUB
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  apply_metadata(spec, metadata, true);
-  write_with_oiio(path, spec, OIIO::TypeDesc::UINT8, rgb8.data());
 }
 
 FrameImage read_image(const std::string& path, Metadata* metadata) {

@@ -15,11 +15,13 @@ namespace skyrender {
 // clamped to it (never Inf). The header says so ("skyrender:units", "skyrender:to_cd_m2").
 inline constexpr float kExrUnit_cd_m2 = 1000.0f;
 
-// compression: "piz" (docs/spec/dependencies.md: about 90 ms at 1080p), "zip" (165 ms), "none", ...
+// compression: "zip" (the default: zlib level 1 on 16-line blocks), "zips", "piz", "none", ...
+// (docs/performance.md, "Writing": time and size of each on a rendered frame).
 void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression);
 
-// rgb8: width * height * 3 bytes. Level 1 with the SUB filter (docs/spec/dependencies.md: 72 ms against 560 ms at
-// OIIO's defaults, for a file about 28 % bigger).
+// rgb8: width * height * 3 bytes. The SUB filter, libdeflate at `compression_level` (0-12; 1 by
+// default: docs/performance.md, "Writing"), the metadata as tEXt chunks (png_writer.cpp).
+std::string encode_png(int width, int height, const std::vector<std::uint8_t>& rgb8, const Metadata& metadata, int compression_level);
 void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb8,
                const Metadata& metadata, int compression_level);
 

@@ -1,17 +1,26 @@
 #pragma once
-// FrameWriter: writes finished frames (EXR, and PNG through the DisplayEncoder) on a background
-// thread, so that encoding and compression of frame k overlap the ray casting and shading of
-// frame k+1. One write is in flight at a time: submit() first waits for the previous one (two
-// image buffers in all). A write's exception is rethrown by the next submit() or wait().
+// FrameWriter: writes finished frames (EXR, and PNG through the DisplayEncoder) on background
+// threads, so that encoding and compression overlap the ray casting and shading of the next
+// frames. A bounded queue: up to `depth` frames in flight (each with its own image buffer); each
+// frame's EXR and PNG are two jobs, taken in submission order by `workers` threads, so that the
+// two files of one frame, or the files of consecutive frames, encode at once. submit() blocks only
+// when `depth` frames are in flight (then for the oldest). Frames land in submission order
+// (submit() and wait() return the finished ones, oldest first). Every file is a function of its
+// frame's pixels and metadata alone: the bytes do not depend on the depth, the worker count or the
+// thread count (tested). A job's exception is rethrown, in frame order, by submit() or wait().
 #include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <exception>
 #include <filesystem>
-#include <future>
-#include <optional>
+#include <mutex>
 #include <string>
+#include <thread>
+#include <vector>
 
-#include "core/scene/scene.h"
 #include "core/output/display_encoder.h"
 #include "core/output/frame_image.h"
+#include "core/scene/scene.h"
 
 namespace skyrender {
 
@@ -22,30 +31,59 @@ struct FrameFiles {
 
 struct WriteDone {
   int frame = 0;
-  double write_ms = 0.0;  // encoding and file writes on the writer thread
-  std::chrono::steady_clock::time_point finished;
+  double write_ms = 0.0;  // encoding and file writes, summed over the frame's jobs
+  std::chrono::steady_clock::time_point finished;  // when its last job ended
 };
 
 class FrameWriter {
  public:
-  FrameWriter(const OutputSettings& output, const DisplayEncoder* encoder, double exposure_scale, std::string display_view);
-  ~FrameWriter();
+  static constexpr int kDefaultDepth = 3, kDefaultWorkers = 2;
+  FrameWriter(const OutputSettings& output, const DisplayEncoder* encoder, double exposure_scale, std::string display_view,
+              int depth = kDefaultDepth, int workers = kDefaultWorkers);
+  ~FrameWriter();  // waits for the jobs in flight (their errors are lost)
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
 
-  // Waits for the write in flight (returned), then starts writing `image` (swapped with the
-  // writer's buffer: the caller gets back a buffer of the same size to render the next frame into).
-  std::optional<WriteDone> submit(const FrameFiles& files, FrameImage& image, Metadata metadata);
-  // Waits for the write in flight, if any.
-  std::optional<WriteDone> wait();
+  // Queues `image` (swapped with a free buffer of the writer: the caller gets back a buffer of the
+  // same size and layers to render the next frame into); first waits for the oldest frame when
+  // `depth` are in flight. Returns the frames that have finished, oldest first.
+  std::vector<WriteDone> submit(const FrameFiles& files, FrameImage& image, Metadata metadata);
+  // Waits for every frame in flight; returns them, oldest first.
+  std::vector<WriteDone> wait();
 
  private:
-  WriteDone write(const FrameFiles& files, const Metadata& metadata);
+  struct Slot {
+    FrameImage image;
+    FrameFiles files;
+    Metadata metadata;
+    int jobs_left = 0;
+    double write_ms = 0.0;
+    std::chrono::steady_clock::time_point finished;
+    std::exception_ptr error;
+  };
+  struct Job {
+    Slot* slot;
+    bool png;
+  };
+  void work();
+  void run(const Job& job);
+  // Pops the finished frames at the head of the queue (in order); rethrows the first error.
+  std::vector<WriteDone> collect_locked();
 
   OutputSettings output_;
   const DisplayEncoder* encoder_;
   double exposure_scale_;
   std::string display_view_;
-  FrameImage buffer_;
-  std::future<WriteDone> pending_;
+  std::size_t depth_;
+
+  std::mutex mutex_;
+  std::condition_variable job_ready_, job_done_;
+  std::deque<Job> jobs_;
+  std::deque<Slot*> in_flight_;      // submission order
+  std::vector<Slot*> free_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  bool stopping_ = false;
+  std::vector<std::thread> workers_;
 };
 
 }  // namespace skyrender

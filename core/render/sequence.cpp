@@ -288,18 +288,22 @@ LoopTimes render_frames(const SequenceWorld& w, const SequenceOptions& options, 
   auto last_finish = loop.start;
   // Frames rendered whose write is in flight: their fps.csv row is completed when it lands.
   std::map<int, FrameTiming> in_flight;
-  auto land = [&](const std::optional<WriteDone>& done) {
-    if (!done) return;
+  auto land_one = [&](const WriteDone* done) {
     FrameTiming timing = in_flight.at(done->frame);
     in_flight.erase(done->frame);
     timing.write_ms = done->write_ms;
     // Writes overlap the next frame's rendering: a frame's total is the wall time since the
     // previous frame landed, so that 1000 / total_ms is the sequence's throughput.
-    timing.total_ms = Stopwatch::ms_between(last_finish, done->finished);
-    last_finish = done->finished;
+    // (Frames land in order; a frame's jobs may end before its predecessor's.)
+    const auto finished = std::max(last_finish, done->finished);
+    timing.total_ms = Stopwatch::ms_between(last_finish, finished);
+    last_finish = finished;
     log.add(timing);
     loop.totals_ms.push_back(timing.total_ms);
     ++result.frames_rendered;
+  };
+  auto land = [&](const std::vector<WriteDone>& done) {
+    for (const WriteDone& d : done) land_one(&d);
   };
 
   for (std::size_t k = 0; k < w.plans.size(); ++k) {

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "core/common/error.h"
@@ -113,6 +114,47 @@ TEST(RunJson, EscapesStringsAndWritesNonFiniteNumbersAsNull) {
   EXPECT_NE(s.find("\"inf\": null"), std::string::npos) << s;
   EXPECT_NE(s.find("\"x\": 0.5"), std::string::npos) << s;
   EXPECT_EQ(s.find("nan,"), std::string::npos) << s;
+}
+
+}  // namespace
+}  // namespace skyrender
+
+namespace skyrender {
+namespace {
+
+TEST(PngWriter, RoundTripsPixelsAndMetadataThroughOiio) {
+  TempDir dir;
+  const int w = 37, h = 11;  // odd sizes: no row padding assumed
+  std::vector<std::uint8_t> rgb8(static_cast<std::size_t>(w) * h * 3);
+  for (std::size_t i = 0; i < rgb8.size(); ++i) rgb8[i] = static_cast<std::uint8_t>((i * 7919) % 251 + (i % 3));
+  const Metadata meta = {{"skyrender:model", std::string("thesis")}, {"skyrender:frame", 12}, {"skyrender:turbidity", 2.5f},
+                         {"skyrender:camera_up", std::vector<float>{0.0f, 0.5f, 1.0f}}};
+  const fs::path path = dir.path / "frame.png";
+  for (const int level : {0, 1, 6}) {
+    write_png(path.string(), w, h, rgb8, meta, level);
+    EXPECT_EQ(files_in(dir.path), 1u) << "a temporary file was left behind";
+    Metadata read_meta;
+    const FrameImage back = read_image(path.string(), &read_meta);
+    ASSERT_EQ(back.width, w);
+    ASSERT_EQ(back.height, h);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const std::uint8_t* p = &rgb8[(static_cast<std::size_t>(y) * w + x) * 3];
+        // read_image returns 8-bit values as float code / 255.
+        ASSERT_EQ(std::lround(back.at(x, y).r * 255.0f), p[0]) << x << "," << y << " level " << level;
+        ASSERT_EQ(std::lround(back.at(x, y).g * 255.0f), p[1]);
+        ASSERT_EQ(std::lround(back.at(x, y).b * 255.0f), p[2]);
+      }
+    std::map<std::string, std::string> m;
+    for (const MetadataValue& v : read_meta)
+      if (const auto* s = std::get_if<std::string>(&v.value)) m[v.name] = *s;
+    EXPECT_EQ(m["skyrender:model"], "thesis");
+    EXPECT_EQ(m["skyrender:frame"], "12");
+    EXPECT_EQ(m["skyrender:turbidity"], "2.500000");
+    EXPECT_EQ(m["skyrender:camera_up"], "0.000000 0.500000 1.000000");
+  }
+  // The same input, the same bytes.
+  EXPECT_EQ(encode_png(w, h, rgb8, meta, 1), encode_png(w, h, rgb8, meta, 1));
 }
 
 }  // namespace
