@@ -4,11 +4,15 @@
 # process, so that the machine's drifts (a `none` frame varies 81-90 ms between runs minutes apart
 # here) hit all models of a round alike; the ratio is taken per round and its median reported.
 #   THREADS=1 ROUNDS=7 scripts/frame_ratios.sh   (BIN= another render_bench)
+# TIME=cpu takes the CPU column instead of the wall time: on one thread all the frame's work runs
+# on the benchmark's thread, so on a loaded machine (other jobs taking the cores) it is the
+# measure that still means something; with THREADS=2 it counts the main thread only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${BIN:-build/bench/render_bench}; threads=${THREADS:-1}; rounds=${ROUNDS:-5}
+column=2; [[ ${TIME:-wall} == cpu ]] && column=4
 for r in $(seq $rounds); do
-  $bin --benchmark_filter="BM_Frame/(none|thesis|hoffman_preetham|nielsen|preetham)/$threads/" --benchmark_min_time=0.3 2>&1 | grep "^BM_Frame" | awk '{print $1, $2}'
+  $bin --benchmark_filter="BM_Frame/(none|thesis|hoffman_preetham|nielsen|preetham)/$threads/" --benchmark_min_time=0.3 2>&1 | grep "^BM_Frame" | awk -v c=$column '{print $1, $c}'
 done | python3 -c "
 import sys, collections, statistics
 rounds=[]; cur={}

@@ -90,22 +90,35 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   object.pad();
   RgbBatch transmittance;
   model.segment_batch(object, transmittance, radiance);
+  const glm::vec3 sun_f(sun_world);
+  const bool cached = terrain_ && terrain_->has_shading_cache();
   for (int i = 0; i < object.count; ++i) {
     const std::size_t p = static_cast<std::size_t>(object_pixel[i]);
     const glm::dvec3 d(object_direction[i]);
     const glm::dvec3 hit = origin + static_cast<double>(t_[p]) * d;
-    SurfacePoint s;
-    s.position_world = hit;
-    s.sun_visible = lit_[p] != 0;
-    if (kind_[p] == HitKind::kTerrain) {
+    Rgb l0;
+    if (cached || kind_[p] != HitKind::kTerrain) {
+      // Float lighting from the per-sample normals (Heightfield::cache_shading); the position's
+      // radius and vertical in double, then float.
+      const glm::dvec3 from_centre = hit - earth::centre();
+      const double r = std::sqrt(glm::dot(from_centre, from_centre));
+      const glm::vec3 up(from_centre * (1.0 / r));
+      glm::vec3 normal = up;
+      Rgb albedo = ground_albedo_;
+      if (kind_[p] == HitKind::kTerrain) {
+        const glm::dvec2 m = terrain_->map_coordinates(hit);
+        terrain_->shading_at(m.x, m.y, normal, albedo);
+      }
+      l0 = lighting_.radiance(static_cast<float>(r - earth::kGroundRadius_m), up, normal, albedo, lit_[p] != 0, sun_f);
+    } else {
+      SurfacePoint s;
+      s.position_world = hit;
+      s.sun_visible = lit_[p] != 0;
       const glm::dvec2 m = terrain_->map_coordinates(hit);
       s.normal_world = terrain_->normal_at(m.x, m.y);
       s.albedo = terrain_->albedo_at(m.x, m.y);
-    } else {
-      s.normal_world = earth::up(hit);
-      s.albedo = ground_albedo_;
+      l0 = lighting_.radiance(s, sun_world);
     }
-    const Rgb l0 = lighting_.radiance(s, sun_world);
     const Rgb l = l0 * transmittance.at(i) + radiance.at(i);
     // A finite sum has finite terms (an infinite or NaN term, even times 0, is not finite).
     const bool finite = is_finite(l);

@@ -35,6 +35,8 @@ class SunSkyTable {
   SunSkyTable() = default;
   SunSkyTable(const RadialSunFunction& sun, const RadialSunFunction& sky, double max_altitude_m);
   Entry lookup(double altitude_m, double mu_s) const;
+  // The same in float (the renderer's per-pixel path): the same grid and weights, float index math.
+  Entry lookup(float altitude_m, float mu_s) const;
 
   // Altitudes: quadratic spacing, denser near the ground. mu_s in [kMinMuS, 1] through
   // t = sign(mu_s) sqrt(|mu_s|), uniform in t: denser near the horizon, where the sun's
@@ -63,6 +65,10 @@ class Lighting {
 
   // L0 of a surface point lit by the sun in direction `sun_world` (unit, world frame).
   Rgb radiance(const SurfacePoint& p, const glm::dvec3& sun_world) const;
+  // The renderer's per-pixel form, in float: `altitude_m` the point's height above the ground
+  // sphere, `up` the unit local vertical there, `normal` unit, `sun` the unit direction to the
+  // sun. Agrees with radiance() to float precision (tested).
+  Rgb radiance(float altitude_m, const glm::vec3& up, const glm::vec3& normal, Rgb albedo, bool sun_visible, const glm::vec3& sun) const;
   Rgb sun_irradiance(double altitude_m, double mu_s) const { return table_.lookup(altitude_m, mu_s).sun; }
   Rgb sky_irradiance(double altitude_m, double mu_s) const { return table_.lookup(altitude_m, mu_s).sky; }
 

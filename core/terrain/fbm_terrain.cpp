@@ -161,6 +161,7 @@ Heightfield make_fbm_heightfield(const FbmSettings& settings) {
     hf.height_m[k] = float(settings.lowest_height_m + settings.relief_m * t);
   }
   hf.cache_gradients();
+  hf.cache_shading();
   return hf;
 }
 

@@ -136,6 +136,22 @@ void Heightfield::cache_gradients() {
   }
 }
 
+void Heightfield::cache_shading() {
+  normal_cache.clear();
+  if (!has_cells(*this)) return;
+  normal_cache.resize(height_m.size());
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i) {
+      const double x = (i - 0.5 * (width - 1)) * spacing_m, y = (j - 0.5 * (height - 1)) * spacing_m;
+      const std::size_t k = std::size_t(j) * width + i;
+      // Scaled to a unit vertical component: (-h_x, -h_y, 1) on a flat patch, so that the
+      // normalised bilinear blend is the normal of the blended gradient (normal_at's) there.
+      const glm::dvec3 n = normal_at(x, y);
+      const glm::dvec3 up = follow_curvature ? earth::up(world_position(x, y, 0.0)) : glm::dvec3(0, 0, 1);
+      normal_cache[k] = glm::vec3(n / glm::dot(n, up));
+    }
+}
+
 Rgb Heightfield::albedo_at(double x_m, double y_m) const {
   if (!has_cells(*this) || albedo.size() != height_m.size()) return default_albedo;
   const GridCell c = locate(*this, x_m, y_m);

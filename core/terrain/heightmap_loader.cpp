@@ -174,6 +174,7 @@ Heightfield load_heightmap(const HeightmapSettings& settings) {
   }
   if (!settings.albedo_file.empty()) hf.albedo = load_albedo(settings.albedo_file, hf.width, hf.height);
   hf.cache_gradients();
+  hf.cache_shading();
   return hf;
 }
 

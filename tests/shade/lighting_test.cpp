@@ -68,3 +68,32 @@ TEST(Lighting, TableMatchesTheSunTransmittanceItTabulates) {
 
 }  // namespace
 }  // namespace skyrender
+
+namespace skyrender {
+namespace {
+
+// The renderer's float form against the double one: the same table, float index arithmetic.
+TEST(Lighting, FloatFormAgreesWithTheDoubleOne) {
+  const Lighting l([](double r, double mu) { return Spectrum(std::exp(-0.1 / std::max(mu + 0.35, 0.01)) * (1.0 + 1e-6 * (r - earth::kGroundRadius_m))); },
+                   [](double r, double mu) { return Spectrum(0.01 * (1.2 + mu) * (1.0 + 2e-6 * (r - earth::kGroundRadius_m))); });
+  double worst = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double alt = 20.0 + 97.0 * k;  // 20 m to 194 km: beyond the table's top too
+    const double zenith = (k % 97) * (1.8 / 96.0);  // 0 to 103 deg
+    const double az = k * 0.37;
+    const glm::dvec3 p = earth::map_to_world(1000.0 * std::cos(az), 800.0 * std::sin(az), alt);
+    const glm::dvec3 up = earth::up(p);
+    const glm::dvec3 sun = glm::normalize(std::cos(zenith) * up + std::sin(zenith) * glm::normalize(glm::cross(up, glm::dvec3(0.3, 1.0, 0.0))));
+    const glm::dvec3 n = glm::normalize(up + glm::dvec3(0.3 * std::sin(k * 1.3), 0.3 * std::cos(k * 0.7), 0.0));
+    SurfacePoint s{p, n, Rgb(0.1f, 0.2f, 0.3f), k % 3 != 0};
+    const Rgb d = l.radiance(s, sun);
+    const Rgb f = l.radiance(static_cast<float>(earth::altitude_m(p)), glm::vec3(up), glm::vec3(n), s.albedo, s.sun_visible, glm::vec3(sun));
+    ASSERT_TRUE(is_finite(f));
+    for (const auto& [a, b] : {std::pair{d.r, f.r}, std::pair{d.g, f.g}, std::pair{d.b, f.b}})
+      worst = std::max(worst, double(std::abs(a - b) / std::max(1e-6f, std::abs(a))));
+  }
+  EXPECT_LT(worst, 1e-3) << "worst relative difference";
+}
+
+}  // namespace
+}  // namespace skyrender

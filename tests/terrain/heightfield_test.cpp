@@ -213,3 +213,33 @@ TEST(Heightfield, ContainsTheGridOnly) {
 
 }  // namespace
 }  // namespace skyrender
+
+namespace skyrender {
+namespace {
+
+// The renderer's per-sample shading cache: normals within 0.1 degree of normal_at() anywhere on
+// the grid (between samples too), albedo the texture's bilinear value.
+TEST(HeightfieldShading, CachedNormalsAndAlbedoAgreeWithTheExactOnes) {
+  Heightfield hf = make_fbm_heightfield(small_settings(11));
+  hf.albedo.assign(hf.height_m.size(), Rgb(0.0f));
+  for (std::size_t k = 0; k < hf.albedo.size(); ++k) hf.albedo[k] = Rgb(0.05f + 0.001f * (k % 200), 0.1f, 0.2f - 0.0005f * (k % 300));
+  hf.cache_shading();
+  ASSERT_TRUE(hf.has_shading_cache());
+  double worst_deg = 0.0, worst_albedo = 0.0;
+  for (int k = 0; k < 5000; ++k) {
+    const double x = (std::fmod(k * 0.6180339887, 1.0) - 0.5) * hf.extent_x_m() * 1.02;  // a little beyond the edges too
+    const double y = (std::fmod(k * 0.7548776662, 1.0) - 0.5) * hf.extent_y_m() * 1.02;
+    glm::vec3 n;
+    Rgb a;
+    hf.shading_at(x, y, n, a);
+    const glm::dvec3 e = hf.normal_at(x, y);
+    worst_deg = std::max(worst_deg, std::acos(std::min(1.0, glm::dot(glm::dvec3(n), e))) * 180.0 / 3.141592653589793);
+    const Rgb ea = hf.albedo_at(x, y);
+    worst_albedo = std::max({worst_albedo, double(std::abs(a.r - ea.r)), double(std::abs(a.g - ea.g)), double(std::abs(a.b - ea.b))});
+  }
+  EXPECT_LT(worst_deg, 0.1);
+  EXPECT_LT(worst_albedo, 1e-5);
+}
+
+}  // namespace
+}  // namespace skyrender
