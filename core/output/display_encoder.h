@@ -8,13 +8,15 @@
 //    output transform at ~200-450 ns a pixel on the project's machine (the optimised CPU processor
 //    and an F32 -> UINT8 processor are within 20 % of it, measured, docs/performance.md): 0.2-0.4 s
 //    of CPU a 1280x720 frame.
-//  * table (encode, the default when it passes its check): a 65^3 RGB table of the same OCIO
-//    processor, evaluated once at construction, over a shaper that is the float's own bit pattern
-//    (a piecewise-linear log2: cheap, monotone, exact to invert), read by tetrahedral
-//    interpolation. Inputs outside the table's domain (a channel above kTableMax, below 0, or not
-//    finite) take the exact path. At construction the table is checked against OCIO at points
-//    between its nodes (deterministic, 32768 of them); it is used only if no 8-bit code differs by
-//    more than one there (kMaxTableCodeError), otherwise every pixel goes the exact way.
+//  * table (encode, the default when it passes its check): an 85^3 RGB table (7.4 MB) of the same
+//    OCIO processor, evaluated once at construction, over a shaper that is the float's own bit
+//    pattern (a piecewise-linear log2 with a node every quarter octave: cheap, monotone, exact to
+//    invert), read by tetrahedral interpolation of sRGB-decoded (or, if closer, plain) outputs.
+//    Inputs outside the table's domain (a channel above kTableMax, below 0, or not finite) and
+//    the cells whose centre misses OCIO by more than half a code take the exact path. At
+//    construction the table is checked against OCIO at points between its nodes (deterministic,
+//    32768 of them); it is used only if no 8-bit code differs by more than kMaxTableCodeError
+//    there, otherwise every pixel goes the exact way.
 // The OCIO CPU processor is single-threaded (docs/spec/dependencies.md), so rows are split across
 // TBB threads; each row is independent, so the bytes do not depend on the thread count.
 #include <cstdint>
