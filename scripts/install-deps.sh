@@ -5,7 +5,7 @@ set -euo pipefail
 packages=(cmake g++ make ninja-build pkgconf
   libopenimageio-dev openimageio-tools libopencolorio-dev opencolorio-tools
   libembree-dev libglm-dev libceres-dev libcli11-dev libyaml-cpp-dev
-  libgtest-dev libtbb-dev libbenchmark-dev libdeflate-dev "$@")
+  libgtest-dev libtbb-dev libbenchmark-dev libdeflate-dev ccache "$@")
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -20,8 +20,14 @@ start=$(date +%s)
 # SKYRENDER_CMAKE_ARGS: extra configure arguments (e.g. a compiler). The models' kernels are built
 # four-lane (SSE2, SKYRENDER_AVX2=OFF) here, so that between this suite and the Release one (eight
 # lanes where the machine has AVX2) both lane widths are tested.
+# ccache as in scripts/build.sh (a rebuild of sources compiled before is a cache hit).
+launcher=()
+if [[ -z "${SKYRENDER_NO_CCACHE:-}" ]] && command -v ccache >/dev/null; then
+  export CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=1
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKYRENDER_SANITIZE=ON -DSKYRENDER_BENCHMARKS=OFF \
-  -DSKYRENDER_AVX2=OFF ${SKYRENDER_CMAKE_ARGS:-}
+  -DSKYRENDER_AVX2=OFF "${launcher[@]}" ${SKYRENDER_CMAKE_ARGS:-}
 cmake --build "$build" -j "$jobs"
 built=$(date +%s)
 # The reference tables of the pipeline tests' scenes (their shared lighting and the reference

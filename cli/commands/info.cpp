@@ -8,6 +8,7 @@
 #include "core/common/atomic_file.h"
 #include "cli/run_command.h"
 #include "core/common/error.h"
+#include "core/sky/perez_lut/atmosphere_hash.h"
 #include "core/sky/perez_lut/lut_file.h"
 #include "core/sky/perez_lut/thesis_model.h"
 
@@ -41,7 +42,12 @@ int run_info(const InfoOptions& options) {
     print_axis("layers", lut.grid.layer_altitudes_m, 1e-3, "km");
     print_axis("turbidities", lut.grid.turbidities, 1.0, "");
     print_axis("sun zeniths", lut.grid.sun_zeniths_deg, 1.0, "deg");
-    std::printf("atmosphere hash  %016llx\n", static_cast<unsigned long long>(lut.atmosphere_hash));
+    // The thesis model honours every atmosphere key: a scene's must hash to this (turbidity, the
+    // LUT's axis, excepted), docs/atmosphere.md.
+    const bool reference_atmosphere = lut.atmosphere_hash == atmosphere_hash(AtmosphereParameters{});
+    std::printf("atmosphere hash  %016llx (%s; a scene's atmosphere must match it but for turbidity)\n",
+                static_cast<unsigned long long>(lut.atmosphere_hash),
+                reference_atmosphere ? "the reference atmosphere's keys" : "not the reference atmosphere: the bake config's");
     std::printf("input hash       %016llx\n", static_cast<unsigned long long>(lut.input_hash));
     std::printf("checksum         %016llx (FNV-1a 64, verified)\n", static_cast<unsigned long long>(lut_checksum(bytes)));
     std::vector<double> rms, worst, dx, dy;

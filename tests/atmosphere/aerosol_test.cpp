@@ -16,7 +16,7 @@ namespace {
 
 TEST(AerosolAmount, MolecularDepthIsTheSpecsSanityFigure) {
   // docs/spec/reference-atmosphere.md: tau_R(550) = 1.24062e-6 * 0.55^-4 * 8000 = 0.10846.
-  EXPECT_NEAR(molecular_optical_depth_550(AtmosphereParameters{}), 0.10846, 5e-6);
+  EXPECT_NEAR(molecular_optical_depth_550(AtmosphereParameters{}), 0.10846, 5e-6);  // 0.1084621
 }
 
 TEST(AerosolAmount, TurbidityAndOpticalDepthConvertBothWays) {

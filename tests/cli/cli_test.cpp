@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -269,3 +270,51 @@ TEST(Cli, SkyWritesTheSampleFileAndRefusesBadCases) {
 }
 
 }  // namespace
+
+namespace skyrender {
+namespace {
+
+std::string slurp_file(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// `sky --atmosphere`: the file's keys reach the model and the sample file says what the model
+// used and ignored; an optical depth gives the same sky as the turbidity it converts to.
+TEST(Cli, SkyTakesAnAtmosphereFileAndSaysWhatWasIgnored) {
+  const fs::path d = temp_dir("sky_atmosphere");
+  write(d / "a.yaml", "atmosphere:\n  aerosol_optical_depth_550: 0.1084621\n  angstrom_alpha: 0.8\n");
+  const std::string common = "sky --model nielsen --altitude-m 0 --sun-zenith-deg 40 --directions thesis271";
+  const CommandResult a = run(common + " --atmosphere " + (d / "a.yaml").string() + " --out " + (d / "a.csv").string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  const std::string text = slurp_file(d / "a.csv");
+  EXPECT_NE(text.find("# atmosphere_used=turbidity=2"), std::string::npos) << text.substr(0, 400);
+  EXPECT_NE(text.find("# atmosphere_ignored=angstrom_alpha=0.8 "), std::string::npos) << text.substr(0, 400);
+  // tau_a(550) = tau_R(550) is T = 2: the same sky as --turbidity 2 (nielsen ignores alpha), to
+  // the 7 digits of the optical depth given.
+  const CommandResult t = run(common + " --turbidity 2 --out " + (d / "t.csv").string());
+  ASSERT_EQ(t.code, 0) << t.output;
+  auto luminances = [](const std::string& s) {
+    std::vector<double> y;
+    std::istringstream in(s.substr(s.find("view_zenith_deg")));
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      std::istringstream f(line);
+      std::string field;
+      for (int i = 0; i < 4 && std::getline(f, field, ','); ++i) {}
+      y.push_back(std::stod(field));  // the fourth column, Y
+    }
+    return y;
+  };
+  const std::vector<double> ya = luminances(text), yt = luminances(slurp_file(d / "t.csv"));
+  ASSERT_EQ(ya.size(), 271u);
+  ASSERT_EQ(yt.size(), 271u);
+  for (std::size_t i = 0; i < ya.size(); ++i) EXPECT_NEAR(ya[i], yt[i], 1e-5 * yt[i]) << i;
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace skyrender

@@ -86,6 +86,15 @@ TEST(RenderSequence, WritesFramesLogsAndMetadataWithoutNonFinitePixels) {
     EXPECT_EQ(find("skyrender:frame"), std::to_string(f));
     EXPECT_NE(find("skyrender:sun_zenith_deg"), "(missing)");
     EXPECT_NE(find("skyrender:camera_position_world_m"), "(missing)");
+    // What the model honours of the atmosphere and what it ignores (its registry entry): Hoffman &
+    // Preetham reads the amount, the ground albedo, H_R and g, not alpha, albedo or ozone.
+    const std::string used = find("skyrender:atmosphere_used"), ignored = find("skyrender:atmosphere_ignored");
+    EXPECT_NE(used.find("turbidity=3 aerosol_optical_depth_550=0.216"), std::string::npos) << used;
+    EXPECT_NE(used.find("aerosol_g=0.8"), std::string::npos) << used;
+    EXPECT_EQ(used.find("angstrom_alpha"), std::string::npos) << used;
+    EXPECT_NE(ignored.find("angstrom_alpha=1.3 aerosol_single_scattering_albedo=0.9"), std::string::npos) << ignored;
+    EXPECT_NE(ignored.find("ozone_column_du=300"), std::string::npos) << ignored;
+    EXPECT_EQ(ignored.find("turbidity"), std::string::npos) << ignored;
   }
   // fps.csv: the header of the contract and one row per frame; run.json exists.
   std::istringstream csv(slurp(dir / "fps.csv"));
@@ -95,7 +104,9 @@ TEST(RenderSequence, WritesFramesLogsAndMetadataWithoutNonFinitePixels) {
   int rows = 0;
   while (std::getline(csv, line)) ++rows;
   EXPECT_EQ(rows, 3);
-  EXPECT_NE(slurp(dir / "run.json").find("\"frames_rendered\": 3"), std::string::npos);
+  const std::string run = slurp(dir / "run.json");
+  EXPECT_NE(run.find("\"frames_rendered\": 3"), std::string::npos);
+  EXPECT_NE(run.find("\"atmosphere_ignored\": \"angstrom_alpha=1.3"), std::string::npos) << run;
   // No temporary file is left behind.
   for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
   fs::remove_all(dir);
