@@ -231,10 +231,15 @@ TEST(Cli, SkyWritesTheSampleFileAndRefusesBadCases) {
   const CommandResult ok = run("sky --model hoffman-preetham --altitude-m 500 --sun-zenith-deg 30 --turbidity 3 --out " + out);
   ASSERT_EQ(ok.code, 0) << ok.output;
   std::ifstream in(out);
-  std::string first, header, line;
+  std::string first, used, ignored, header, line;
   std::getline(in, first);
+  std::getline(in, used);
+  std::getline(in, ignored);
   std::getline(in, header);
   EXPECT_EQ(first, "# altitude_m=500 sun_zenith_deg=30 turbidity=3 model=hoffman-preetham");
+  EXPECT_EQ(used, "# atmosphere_used=turbidity=3 aerosol_optical_depth_550=0.216924199 aerosol_g=0.8 ground_albedo=0.1 rayleigh_scale_height_m=8000");
+  EXPECT_EQ(ignored, "# atmosphere_ignored=angstrom_alpha=1.3 aerosol_single_scattering_albedo=0.9 aerosol_scale_height_m=1200 "
+                     "ozone_column_du=300 molecular_profile=exponential");
   EXPECT_EQ(header, "view_zenith_deg,view_azimuth_deg,X,Y,Z");
   int rows = 0;
   while (std::getline(in, line)) ++rows;
