@@ -13,6 +13,7 @@
 #include "core/sky/analytic/preetham_model.h"
 #include "core/sky/none_model.h"
 #include "core/sky/perez_lut/thesis_model.h"
+#include "core/sky/precomputed/precomputed_model.h"
 #include "core/sky/reference/reference_model.h"
 
 namespace skyrender {
@@ -39,6 +40,12 @@ std::unique_ptr<AtmosphereModel> make_thesis(const ModelBuildOptions& o) {
   return make_thesis_model(o.atmosphere, s);
 }
 
+std::unique_ptr<AtmosphereModel> make_precomputed(const ModelBuildOptions& o) {
+  PrecomputedModelSettings s;
+  s.cache_dir = o.cache_dir.empty() ? default_cache_dir() : o.cache_dir;
+  return make_precomputed_model(o.atmosphere, s);
+}
+
 std::string name_list(bool available_only) {
   std::string list;
   for (const ModelEntry& e : model_registry())
@@ -62,8 +69,8 @@ const std::vector<ModelEntry>& model_registry() {
        [](const ModelBuildOptions& o) { return make_preetham_model(o.atmosphere); }},
       {"none", "no atmosphere: the object colour, black sky (the speed floor)", "",
        [](const ModelBuildOptions&) { return make_none_model(); }},
-      // Names of the contract that this build does not have yet: refused as such, not as unknown.
-      {"precomputed", "reference physics precomputed into tables (not in this build)", "", {}},
+      {"precomputed", "the reference's rays precomputed once per atmosphere into Bruneton's 4D tables, read per pixel", "",
+       make_precomputed},
       {"hosek-wilkie", "Hosek & Wilkie 2012 (ground-level sky, CIE XYZ data) with Preetham's aerial perspective", "",
        [](const ModelBuildOptions& o) { return make_hosek_wilkie_model(o.atmosphere); }},
       {"cie-clear", "CIE S 011 standard clear sky (type 12), Preetham's zenith luminance, with Preetham's aerial perspective", "",

@@ -1,0 +1,4 @@
+# `precomputed` (sr_sky_precomputed): the reference solver's rays tabulated once per atmosphere in
+# Bruneton's parametrisation and read per pixel (docs/precomputed-model.md).
+add_library(sr_sky_precomputed STATIC precomputed_tables.cpp precomputed_model.cpp)
+target_link_libraries(sr_sky_precomputed PUBLIC sr_radiative sr_atmosphere sr_spectral sr_common PRIVATE TBB::tbb skyrender_warnings)

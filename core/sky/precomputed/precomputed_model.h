@@ -1,0 +1,86 @@
+#pragma once
+// PrecomputedModel: the `precomputed` AtmosphereModel (docs/spec/cli.md, "Models";
+// docs/precomputed-model.md): the reference solver's rays tabulated once per atmosphere
+// (precomputed_tables.h, Bruneton 2017's parametrisation) and read per pixel:
+//   sky radiance  L(x, v)   = rest(x, v) + P_M(nu) M(x, v) [+ ground(x, v) below the horizon]
+//   aerial perspective of the segment x -> y = x + d v:
+//     T(x, y) = exp(-(tau(x) - tau(y)))          (rays to the top; the reversed ray's for the ground)
+//     S(x, y) = S(x) - T(x, y) S(y),   S = rest + P_M(nu) M   (Bruneton's difference)
+//   with Bruneton & Neyret 2008's treatment of near-horizontal segments (the difference of two
+//   nearly equal values there is replaced by the blend of the rays mu_h -+ eps).
+// prepare() only stores the observer's radius and the sun: nothing is built per frame. The tables
+// are built at the first prepare() (from the reference solver of the atmosphere, itself loaded
+// from or stored into the disk cache) or read from the disk cache.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/atmosphere/atmosphere.h"
+#include "core/sky/atmosphere_model.h"
+#include "core/sky/precomputed/precomputed_tables.h"
+#include "core/sky/precomputed/table_lookup.h"
+
+namespace skyrender {
+
+// Version of what the tables hold and how they are read (part of the cache key and identity).
+inline constexpr int kPrecomputedTablesVersion = 1;
+
+struct PrecomputedModelSettings {
+  std::filesystem::path cache_dir;  // tables (the reference's and these); empty = no disk cache
+  PrecomputedSizes sizes{};
+  // Half-width (in mu) of the band around the geometric horizon where a segment is the blend of
+  // the rays mu_h - eps and mu_h + eps (Bruneton & Neyret 2008; docs/precomputed-model.md).
+  double horizon_band = 0.004;
+};
+
+class PrecomputedModel : public AtmosphereModel {
+ public:
+  static constexpr double kMaxAltitude_m = 60e3;
+  static constexpr double kMaxSunZenith_deg = 100.0;
+
+  PrecomputedModel(const AtmosphereParameters& parameters, const PrecomputedModelSettings& settings);
+
+  std::string_view name() const override { return "precomputed"; }
+  std::string valid_range() const override;
+  std::string identity() const override;
+  std::optional<std::string> refuse(const SkyConditions& c) const override;
+  bool prepare(const SkyConditions& conditions) override;
+
+  Rgb sky_radiance(const glm::dvec3& view_sun_frame) const override;
+  SegmentLight segment(const glm::dvec3& view_sun_frame, double length_m) const override;
+  void sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const override;
+  void segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const override;
+
+  // The key of the tables (inputs spelt out) and whether the last build read them from the cache.
+  std::string table_key() const;
+  bool loaded_from_cache() const { return from_cache_; }
+  double build_seconds() const { return build_s_; }
+  const PrecomputedTables& tables() const { return *tables_; }
+
+ private:
+  Atmosphere atm_;
+  PrecomputedModelSettings settings_;
+  std::unique_ptr<PrecomputedTables> tables_;
+  std::unique_ptr<TableReader> rest_, ground_, mie_;
+  std::optional<SkyConditions> last_;
+  double r_m_ = 0.0, mu_s_ = 1.0, sin_s_ = 0.0;
+  bool from_cache_ = false;
+  double build_s_ = 0.0;
+
+  void load_or_build();
+  // S = rest + P_M(nu) M of the ray (r, mu) without the ground, Rgb as three floats.
+  void air(double r, double mu, double mu_s, double nu, bool meets_ground, float phase, float out[3]) const;
+  // Optical depth to the top of a ray that misses the ground.
+  void depth_to_top(double r, double mu, float out[3]) const;
+  // The segment for one direction (unit, sun frame) and length.
+  void segment_of(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const;
+  void segment_along(double mu, double nu, double length_m, bool meets_ground, float phase, float transmittance[3],
+                     float inscatter[3]) const;
+  void sky_of(double mu, double nu, float out[3]) const;
+};
+
+std::unique_ptr<AtmosphereModel> make_precomputed_model(const AtmosphereParameters& parameters,
+                                                        const PrecomputedModelSettings& settings);
+
+}  // namespace skyrender

@@ -1,0 +1,194 @@
+#include "core/sky/precomputed/precomputed_tables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include <tbb/parallel_for.h>
+
+#include "core/common/error.h"
+#include "core/common/math_constants.h"
+#include "core/radiative/reference_solver.h"
+#include "core/radiative/view_table.h"
+#include "core/sky/precomputed/table_lookup.h"
+#include "core/spectral/spectral_data.h"
+
+namespace skyrender {
+namespace {
+
+// Table nodes sit this far (in mu) on their side of the geometric horizon, so that the horizon
+// node of the sky half is a ray that misses the ground and that of the ground half one that meets it.
+constexpr double kHorizonOffset = 1e-7;
+constexpr char kMagic[8] = {'S', 'K', 'Y', 'P', 'R', 'E', '0', '1'};
+
+// The state of the node (i_r, i_mu_s, i_nu, i_mu) of a grid: r, mu, mu_s and nu, nu clamped to
+// what (mu, mu_s) allow: nu = mu mu_s +- sqrt((1 - mu^2)(1 - mu_s^2)) at azimuth 0 and pi.
+struct NodeRay {
+  double r, mu, mu_s, nu;
+  bool meets_ground;
+};
+NodeRay node_ray(const TableAxes& a, const BrunetonRadii& b, double min_sun_cosine, int ir, int is, int inu, int imu) {
+  NodeRay n;
+  n.r = std::clamp(radius_from_unit(static_cast<double>(ir) / (a.r - 1), b), b.ground_m, b.top_m);
+  const int half = a.mu / 2;
+  n.meets_ground = imu < half;
+  const double x = static_cast<double>(n.meets_ground ? imu : imu - half) / (half - 1);
+  n.mu = view_cosine_from_unit(x, n.r, n.meets_ground, b);
+  const double q = b.ground_m / n.r;
+  const double mu_h = -std::sqrt(std::max(0.0, 1.0 - q * q));
+  n.mu = n.meets_ground ? std::min(n.mu, mu_h - kHorizonOffset) : std::max(n.mu, mu_h + kHorizonOffset);
+  n.mu = std::clamp(n.mu, -1.0, 1.0);
+  n.mu_s = sun_cosine_from_unit(static_cast<double>(is) / (a.mu_s - 1), min_sun_cosine, b);
+  const double nu = std::cos(kPi * inu / (a.nu - 1));
+  const double s = std::sqrt(std::max(0.0, (1.0 - n.mu * n.mu) * (1.0 - n.mu_s * n.mu_s)));
+  n.nu = std::clamp(nu, n.mu * n.mu_s - s, n.mu * n.mu_s + s);
+  return n;
+}
+
+void put_rgb(std::vector<float>& v, std::size_t node, const Rgb& c) {
+  v[3 * node] = c.r, v[3 * node + 1] = c.g, v[3 * node + 2] = c.b;
+}
+
+// M of one node: the trapezoid rule over the ends of the solver's own intervals along the ray (its
+// step rule: no taller than 600 m + 0.3 z, no longer than a blue mean free path), where the
+// observer gives the columns from the start, so T(x, p) = exp(-tau(columns)) exactly;
+// T_sun(p) from the column table, zero where the sun is below p's geometric horizon (the Earth's
+// shadow). The integrand n_a(z_p) T(x, p) T_sun(p) times the constant beta_a,sca(0) E_sun.
+FloatSpectrum single_mie_without_phase(const ReferenceSolver& solver, const NodeRay& n) {
+  const Atmosphere& atm = solver.atmosphere();
+  const FloatSpectrum bR(atm.rayleigh_scattering_ground()), bA(atm.aerosol_extinction_ground()), bO(atm.ozone_absorption_peak());
+  auto depth = [&](const OpticalColumns& c) {
+    return bR * static_cast<float>(c.molecular_m) + bA * static_cast<float>(c.aerosol_m) + bO * static_cast<float>(c.ozone_m);
+  };
+  auto integrand = [&](double t, const OpticalColumns& c) {
+    const double rp = std::sqrt(std::max(atm.ground_radius_m() * atm.ground_radius_m(), t * t + 2.0 * n.r * n.mu * t + n.r * n.r));
+    const double mu_sp = std::clamp((n.r * n.mu_s + t * n.nu) / rp, -1.0, 1.0);
+    if (atm.ray_hits_ground(rp, mu_sp)) return FloatSpectrum(0.0f);
+    const FloatSpectrum tau = depth(c) + depth(atm.column_table().to_top(rp, mu_sp));
+    return exp_neg(tau) * static_cast<float>(atm.aerosol_density(rp - atm.ground_radius_m()));
+  };
+  FloatSpectrum sum(0.0f), previous = integrand(0.0, OpticalColumns{});
+  double t_previous = 0.0;
+  const RayStepObserver obs = [&](double t, const FloatSpectrum&, const OpticalColumns& c) {
+    const FloatSpectrum f = integrand(t, c);
+    sum.add_scaled(previous + f, static_cast<float>(0.5 * (t - t_previous)));
+    previous = f;
+    t_previous = t;
+  };
+  const RayAnswer march = solver.integrate(n.r, n.mu, n.mu_s, n.nu, 1e30, false, &obs);
+  (void)march;
+  const FloatSpectrum k(atm.aerosol_extinction_ground() * atm.aerosol_single_scattering_albedo() * solar_irradiance_W_m2_nm());
+  return sum * k;
+}
+
+}  // namespace
+
+std::string PrecomputedSizes::describe() const {
+  return "r" + std::to_string(r) + " mu" + std::to_string(mu) + " mu_s" + std::to_string(mu_s) + " nu" + std::to_string(nu) +
+         " mie r" + std::to_string(mie_r) + " mu" + std::to_string(mie_mu) + " mu_s" + std::to_string(mie_mu_s) + " nu" +
+         std::to_string(mie_nu) + " transmittance r" + std::to_string(trans_r) + " mu" + std::to_string(trans_mu);
+}
+
+PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const PrecomputedSizes& sizes) {
+  const Atmosphere& atm = solver.atmosphere();
+  if (sizes.r < 2 || sizes.mu < 4 || sizes.mu % 2 || sizes.mu_s < 2 || sizes.nu < 2 || sizes.mie_r < 2 || sizes.mie_mu < 4 ||
+      sizes.mie_mu % 2 || sizes.mie_mu_s < 2 || sizes.mie_nu < 2 || sizes.trans_r < 2 || sizes.trans_mu < 2)
+    throw InputError("precomputed: table sizes must have >= 2 nodes per axis and an even number of view nodes (>= 4)");
+  PrecomputedTables t;
+  t.sizes = sizes;
+  t.radii = {atm.ground_radius_m(), atm.top_radius_m()};
+  t.aerosol_g = atm.parameters().aerosol_g;
+  const TableAxes main_axes{sizes.r, sizes.mu_s, sizes.nu, sizes.mu};
+  const TableAxes mie_axes{sizes.mie_r, sizes.mie_mu_s, sizes.mie_nu, sizes.mie_mu};
+
+  // Optical depth to the top over the sky half of the view axis (rays that miss the ground).
+  t.depth.assign(3 * static_cast<std::size_t>(sizes.trans_r) * sizes.trans_mu, 0.0f);
+  tbb::parallel_for(0, sizes.trans_r * sizes.trans_mu, [&](int idx) {
+    const int ir = idx / sizes.trans_mu, imu = idx % sizes.trans_mu;
+    const double r = radius_from_unit(static_cast<double>(ir) / (sizes.trans_r - 1), t.radii);
+    const double q = t.radii.ground_m / r;
+    double mu = view_cosine_from_unit(static_cast<double>(imu) / (sizes.trans_mu - 1), r, false, t.radii);
+    mu = std::clamp(std::max(mu, -std::sqrt(std::max(0.0, 1.0 - q * q)) + kHorizonOffset), -1.0, 1.0);
+    const Rgb c = rgb_transmittance(atm.transmittance_to_top(r, mu));
+    put_rgb(t.depth, idx, {-std::log(std::max(c.r, 1e-30f)), -std::log(std::max(c.g, 1e-30f)), -std::log(std::max(c.b, 1e-30f))});
+  });
+
+  // M first (rest subtracts it).
+  t.mie.assign(3 * mie_axes.count(), 0.0f);
+  tbb::parallel_for(std::size_t{0}, mie_axes.count(), [&](std::size_t idx) {
+    int ir, is, inu, imu;
+    mie_axes.split(idx, ir, is, inu, imu);
+    const NodeRay n = node_ray(mie_axes, t.radii, sizes.min_sun_cosine, ir, is, inu, imu);
+    put_rgb(t.mie, idx, spectrum_to_rgb(single_mie_without_phase(solver, n).to_spectrum()));
+  });
+
+  // rest and ground: one solver ray per node, with the ground; the observer's last cumulative
+  // in-scatter is the ray's without the ground.
+  t.rest.assign(3 * main_axes.count(), 0.0f);
+  t.ground.assign(3 * main_axes.count(), 0.0f);
+  const TableReader mie_reader(t.mie, mie_axes, t.radii, sizes.min_sun_cosine);
+  tbb::parallel_for(std::size_t{0}, main_axes.count(), [&](std::size_t idx) {
+    int ir, is, inu, imu;
+    main_axes.split(idx, ir, is, inu, imu);
+    const NodeRay n = node_ray(main_axes, t.radii, sizes.min_sun_cosine, ir, is, inu, imu);
+    FloatSpectrum air(0.0f);
+    const RayStepObserver obs = [&](double, const FloatSpectrum& s, const OpticalColumns&) { air = s; };
+    const RayAnswer full = solver.integrate(n.r, n.mu, n.mu_s, n.nu, 1e30, true, &obs);
+    const Rgb air_rgb = spectrum_to_rgb(air.to_spectrum());
+    const Rgb ground_rgb = full.ends_on_ground ? spectrum_to_rgb(full.inscatter.to_spectrum()) - air_rgb : Rgb(0.0f);
+    float m[3];
+    mie_reader.read(n.r, n.mu, n.mu_s, n.nu, n.meets_ground, m);
+    const float p = static_cast<float>(atm.aerosol_phase(n.nu));
+    put_rgb(t.rest, idx, {air_rgb.r - p * m[0], air_rgb.g - p * m[1], air_rgb.b - p * m[2]});
+    put_rgb(t.ground, idx, {std::max(0.0f, ground_rgb.r), std::max(0.0f, ground_rgb.g), std::max(0.0f, ground_rgb.b)});
+  });
+  return t;
+}
+
+namespace {
+void append(std::string& s, const void* p, std::size_t n) { s.append(static_cast<const char*>(p), n); }
+void append_floats(std::string& s, const std::vector<float>& v) {
+  const std::uint64_t n = v.size();
+  append(s, &n, sizeof n);
+  append(s, v.data(), v.size() * sizeof(float));
+}
+}  // namespace
+
+std::string PrecomputedTables::serialize(const std::string& key) const {
+  std::string s;
+  append(s, kMagic, sizeof kMagic);
+  const std::uint64_t key_size = key.size();
+  append(s, &key_size, sizeof key_size);
+  s += key;
+  for (const std::vector<float>* v : {&rest, &ground, &mie, &depth}) append_floats(s, *v);
+  return s;
+}
+
+PrecomputedTables PrecomputedTables::deserialize(const std::string& bytes, const std::string& key, const std::string& origin) {
+  std::size_t at = 0;
+  auto take = [&](void* p, std::size_t n) {
+    if (bytes.size() - at < n || at > bytes.size()) throw InputError(origin + ": truncated precomputed tables");
+    std::memcpy(p, bytes.data() + at, n);
+    at += n;
+  };
+  char magic[8];
+  take(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw InputError(origin + ": not precomputed tables");
+  std::uint64_t key_size = 0;
+  take(&key_size, sizeof key_size);
+  if (key_size != key.size() || bytes.size() - at < key_size || bytes.compare(at, key_size, key) != 0)
+    throw InputError(origin + ": precomputed tables of other inputs");
+  at += key_size;
+  PrecomputedTables t;
+  for (std::vector<float>* v : {&t.rest, &t.ground, &t.mie, &t.depth}) {
+    std::uint64_t n = 0;
+    take(&n, sizeof n);
+    if (n > (bytes.size() - at) / sizeof(float)) throw InputError(origin + ": truncated precomputed tables");
+    v->resize(n);
+    take(v->data(), n * sizeof(float));
+  }
+  if (at != bytes.size()) throw InputError(origin + ": trailing bytes after the precomputed tables");
+  return t;
+}
+
+}  // namespace skyrender

@@ -1,0 +1,73 @@
+#pragma once
+// Reading the 4D tables of precomputed_tables.h: the node grid of an axis set and the
+// quadrilinear interpolation, in float, at Bruneton's coordinates (bruneton_mapping.h):
+//   f(u) = sum over the 16 corners of the cell of prod_axes (1 - w_a or w_a) f(corner),
+// with the view axis read inside the ray's own half (sky or ground), so that no value is ever
+// interpolated across the geometric horizon.
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "core/common/math_constants.h"
+#include "core/sky/precomputed/bruneton_mapping.h"
+
+namespace skyrender {
+
+// Node counts of one 4D table, stored [r][mu_s][nu][mu] (mu fastest: both halves, ground first).
+struct TableAxes {
+  int r, mu_s, nu, mu;
+  std::size_t count() const { return static_cast<std::size_t>(r) * mu_s * nu * mu; }
+  void split(std::size_t idx, int& ir, int& is, int& inu, int& imu) const {
+    imu = static_cast<int>(idx % mu);
+    idx /= mu;
+    inu = static_cast<int>(idx % nu);
+    idx /= nu;
+    is = static_cast<int>(idx % mu_s);
+    ir = static_cast<int>(idx / mu_s);
+  }
+};
+
+// The lower node and the weight of the upper one on an axis of n nodes over u in [0, 1].
+inline void axis_cell(float u, int n, int& i0, float& w) {
+  const float x = std::fmin(std::fmax(u, 0.0f), 1.0f) * static_cast<float>(n - 1);
+  i0 = std::min(static_cast<int>(x), n - 2);
+  w = x - static_cast<float>(i0);
+}
+
+class TableReader {
+ public:
+  TableReader(const std::vector<float>& values, TableAxes axes, const BrunetonRadii& radii, double min_sun_cosine)
+      : v_(values.data()), a_(axes), Rg_(radii.ground_m), Rt_(radii.top_m), H_(radii.horizon_top_m()), mu_s_min_(min_sun_cosine) {}
+
+  // The interpolated Rgb at the ray (r, mu, mu_s, nu), read in the half of `meets_ground`.
+  // The coordinates in double (r^2 - R_g^2 loses 2.4e6 m^2 in float at the ground, i.e. kilometres
+  // of horizon distance), the values and weights in float.
+  void read(double r, double mu, double mu_s, double nu, bool meets_ground, float out[3]) const {
+    int ir, is, inu, imu;
+    float wr, ws, wnu, wmu;
+    axis_cell(static_cast<float>(unit_from_radius(r, Rg_, H_)), a_.r, ir, wr);
+    axis_cell(static_cast<float>(unit_from_sun_cosine(mu_s, mu_s_min_, Rg_, Rt_, H_)), a_.mu_s, is, ws);
+    axis_cell(static_cast<float>(std::acos(std::clamp(nu, -1.0, 1.0)) * (1.0 / kPi)), a_.nu, inu, wnu);
+    const int half = a_.mu / 2;
+    axis_cell(static_cast<float>(unit_from_view_cosine(r, mu, meets_ground, Rg_, Rt_, H_)), half, imu, wmu);
+    if (!meets_ground) imu += half;
+    float acc[3] = {0.0f, 0.0f, 0.0f};
+    for (int c = 0; c < 8; ++c) {
+      const int dr = c >> 2, ds = (c >> 1) & 1, dn = c & 1;
+      const float w = (dr ? wr : 1.0f - wr) * (ds ? ws : 1.0f - ws) * (dn ? wnu : 1.0f - wnu);
+      const std::size_t base =
+          3 * ((((static_cast<std::size_t>(ir + dr) * a_.mu_s + is + ds) * a_.nu + inu + dn) * a_.mu) + imu);
+      const float* p = v_ + base;
+      for (int k = 0; k < 3; ++k) acc[k] += w * (p[k] * (1.0f - wmu) + p[k + 3] * wmu);
+    }
+    out[0] = acc[0], out[1] = acc[1], out[2] = acc[2];
+  }
+
+ private:
+  const float* v_;
+  TableAxes a_;
+  double Rg_, Rt_, H_, mu_s_min_;
+};
+
+}  // namespace skyrender
