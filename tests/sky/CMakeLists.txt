@@ -6,3 +6,4 @@ set_source_files_properties(model_batch_test.cpp PROPERTIES COMPILE_OPTIONS "${S
 add_subdirectory(analytic)
 add_subdirectory(reference)
 add_subdirectory(perez_lut)
+add_subdirectory(precomputed)

@@ -16,8 +16,8 @@
 namespace skyrender {
 namespace {
 
-TableAxes main_axes(const PrecomputedSizes& s) { return {s.r, s.mu_s, s.nu, s.mu}; }
-TableAxes mie_axes(const PrecomputedSizes& s) { return {s.mie_r, s.mie_mu_s, s.mie_nu, s.mie_mu}; }
+TableAxes main_axes(const PrecomputedSizes& s) { return {s.r, s.mu_s, s.phi, s.mu}; }
+TableAxes mie_axes(const PrecomputedSizes& s) { return {s.mie_r, s.mie_mu_s, s.mie_phi, s.mie_mu}; }
 
 std::string hex64(std::uint64_t v) {
   char b[24];
@@ -33,12 +33,12 @@ PrecomputedModel::PrecomputedModel(const AtmosphereParameters& parameters, const
 std::string PrecomputedModel::table_key() const {
   return "skyrender precomputed tables v" + std::to_string(kPrecomputedTablesVersion) + " " + settings_.sizes.describe() +
          " min_sun_cosine " + std::to_string(settings_.sizes.min_sun_cosine) + " from " + reference_solver_version() + " | " +
-         scattering_cache_key(atm_.parameters(), TableSizes{}, 0);
+         scattering_cache_key(atm_.parameters(), TableSizes::scaled(settings_.reference_resolution_scale), 0);
 }
 
 std::string PrecomputedModel::identity() const {
   return "precomputed v" + std::to_string(kPrecomputedTablesVersion) + " tables " + settings_.sizes.describe() + " from " +
-         reference_solver_version() + " atmosphere 0x" + hex64(fnv1a64(scattering_cache_key(atm_.parameters(), TableSizes{}, 0)));
+         reference_solver_version() + " atmosphere 0x" + hex64(fnv1a64(scattering_cache_key(atm_.parameters(), TableSizes::scaled(settings_.reference_resolution_scale), 0)));
 }
 
 std::string PrecomputedModel::valid_range() const {
@@ -81,6 +81,7 @@ void PrecomputedModel::load_or_build() {
   if (!tables_) {
     SolverSettings ss;
     ss.cache_dir = settings_.cache_dir;
+    ss.resolution_scale = settings_.reference_resolution_scale;
     const ReferenceSolver solver(atm_, ss);
     tables_ = std::make_unique<PrecomputedTables>(build_precomputed_tables(solver, s));
     if (!file.empty()) {

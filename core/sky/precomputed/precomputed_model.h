@@ -29,6 +29,7 @@ inline constexpr int kPrecomputedTablesVersion = 1;
 struct PrecomputedModelSettings {
   std::filesystem::path cache_dir;  // tables (the reference's and these); empty = no disk cache
   PrecomputedSizes sizes{};
+  double reference_resolution_scale = 1.0;  // of the reference solver's own tables (coarser in tests)
   // Half-width (in mu) of the band around the geometric horizon where a segment is the blend of
   // the rays mu_h - eps and mu_h + eps (Bruneton & Neyret 2008; docs/precomputed-model.md).
   double horizon_band = 0.004;

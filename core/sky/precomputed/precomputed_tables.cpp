@@ -21,13 +21,17 @@ namespace {
 constexpr double kHorizonOffset = 1e-7;
 constexpr char kMagic[8] = {'S', 'K', 'Y', 'P', 'R', 'E', '0', '1'};
 
-// The state of the node (i_r, i_mu_s, i_nu, i_mu) of a grid: r, mu, mu_s and nu, nu clamped to
-// what (mu, mu_s) allow: nu = mu mu_s +- sqrt((1 - mu^2)(1 - mu_s^2)) at azimuth 0 and pi.
+// The state of the node (i_r, i_mu_s, i_phi, i_mu) of a grid: r, mu, mu_s and
+// nu = mu mu_s + sqrt((1 - mu^2)(1 - mu_s^2)) cos phi, phi = pi i_phi / (n_phi - 1) the view's
+// azimuth from the sun's. Why the azimuth, not Bruneton's nu: every (mu, mu_s, phi) is a ray,
+// while a nu node outside what (mu, mu_s) allow must be clamped, so the corners of a cell near the
+// zenith were rays at other angles from the sun (measured at 3 km, sun 60 deg: the sky 10 % low at
+// 20 deg from the zenith opposite the sun with 16 nu nodes).
 struct NodeRay {
   double r, mu, mu_s, nu;
   bool meets_ground;
 };
-NodeRay node_ray(const TableAxes& a, const BrunetonRadii& b, double min_sun_cosine, int ir, int is, int inu, int imu) {
+NodeRay node_ray(const TableAxes& a, const BrunetonRadii& b, double min_sun_cosine, int ir, int is, int iphi, int imu) {
   NodeRay n;
   n.r = std::clamp(radius_from_unit(static_cast<double>(ir) / (a.r - 1), b), b.ground_m, b.top_m);
   const int half = a.mu / 2;
@@ -39,9 +43,8 @@ NodeRay node_ray(const TableAxes& a, const BrunetonRadii& b, double min_sun_cosi
   n.mu = n.meets_ground ? std::min(n.mu, mu_h - kHorizonOffset) : std::max(n.mu, mu_h + kHorizonOffset);
   n.mu = std::clamp(n.mu, -1.0, 1.0);
   n.mu_s = sun_cosine_from_unit(static_cast<double>(is) / (a.mu_s - 1), min_sun_cosine, b);
-  const double nu = std::cos(kPi * inu / (a.nu - 1));
   const double s = std::sqrt(std::max(0.0, (1.0 - n.mu * n.mu) * (1.0 - n.mu_s * n.mu_s)));
-  n.nu = std::clamp(nu, n.mu * n.mu_s - s, n.mu * n.mu_s + s);
+  n.nu = std::clamp(n.mu * n.mu_s + s * std::cos(kPi * iphi / (a.phi - 1)), -1.0, 1.0);
   return n;
 }
 
@@ -84,22 +87,22 @@ FloatSpectrum single_mie_without_phase(const ReferenceSolver& solver, const Node
 }  // namespace
 
 std::string PrecomputedSizes::describe() const {
-  return "r" + std::to_string(r) + " mu" + std::to_string(mu) + " mu_s" + std::to_string(mu_s) + " nu" + std::to_string(nu) +
-         " mie r" + std::to_string(mie_r) + " mu" + std::to_string(mie_mu) + " mu_s" + std::to_string(mie_mu_s) + " nu" +
-         std::to_string(mie_nu) + " transmittance r" + std::to_string(trans_r) + " mu" + std::to_string(trans_mu);
+  return "r" + std::to_string(r) + " mu" + std::to_string(mu) + " mu_s" + std::to_string(mu_s) + " phi" + std::to_string(phi) +
+         " mie r" + std::to_string(mie_r) + " mu" + std::to_string(mie_mu) + " mu_s" + std::to_string(mie_mu_s) + " phi" +
+         std::to_string(mie_phi) + " transmittance r" + std::to_string(trans_r) + " mu" + std::to_string(trans_mu);
 }
 
 PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const PrecomputedSizes& sizes) {
   const Atmosphere& atm = solver.atmosphere();
-  if (sizes.r < 2 || sizes.mu < 4 || sizes.mu % 2 || sizes.mu_s < 2 || sizes.nu < 2 || sizes.mie_r < 2 || sizes.mie_mu < 4 ||
-      sizes.mie_mu % 2 || sizes.mie_mu_s < 2 || sizes.mie_nu < 2 || sizes.trans_r < 2 || sizes.trans_mu < 2)
+  if (sizes.r < 2 || sizes.mu < 4 || sizes.mu % 2 || sizes.mu_s < 2 || sizes.phi < 2 || sizes.mie_r < 2 || sizes.mie_mu < 4 ||
+      sizes.mie_mu % 2 || sizes.mie_mu_s < 2 || sizes.mie_phi < 2 || sizes.trans_r < 2 || sizes.trans_mu < 2)
     throw InputError("precomputed: table sizes must have >= 2 nodes per axis and an even number of view nodes (>= 4)");
   PrecomputedTables t;
   t.sizes = sizes;
   t.radii = {atm.ground_radius_m(), atm.top_radius_m()};
   t.aerosol_g = atm.parameters().aerosol_g;
-  const TableAxes main_axes{sizes.r, sizes.mu_s, sizes.nu, sizes.mu};
-  const TableAxes mie_axes{sizes.mie_r, sizes.mie_mu_s, sizes.mie_nu, sizes.mie_mu};
+  const TableAxes main_axes{sizes.r, sizes.mu_s, sizes.phi, sizes.mu};
+  const TableAxes mie_axes{sizes.mie_r, sizes.mie_mu_s, sizes.mie_phi, sizes.mie_mu};
 
   // Optical depth to the top over the sky half of the view axis (rays that miss the ground).
   t.depth.assign(3 * static_cast<std::size_t>(sizes.trans_r) * sizes.trans_mu, 0.0f);

@@ -32,8 +32,8 @@ namespace skyrender {
 class ReferenceSolver;
 
 struct PrecomputedSizes {
-  int r = 32, mu = 128, mu_s = 32, nu = 16;              // rest and ground; mu = both halves
-  int mie_r = 16, mie_mu = 64, mie_mu_s = 16, mie_nu = 8;  // M
+  int r = 32, mu = 128, mu_s = 32, phi = 16;              // rest and ground; mu = both halves
+  int mie_r = 16, mie_mu = 64, mie_mu_s = 16, mie_phi = 8;  // M
   int trans_r = 64, trans_mu = 256;                      // tau to the top
   double min_sun_cosine = -0.2079116908177593;           // cos 102 deg: the table's last sun
   bool operator==(const PrecomputedSizes&) const = default;

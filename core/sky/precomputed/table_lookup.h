@@ -1,5 +1,5 @@
 #pragma once
-// Reading the 4D tables of precomputed_tables.h: the node grid of an axis set and the
+// Reading the 4D tables (axes r, mu_s, phi = the view's azimuth from the sun's, mu) of precomputed_tables.h: the node grid of an axis set and the
 // quadrilinear interpolation, in float, at Bruneton's coordinates (bruneton_mapping.h):
 //   f(u) = sum over the 16 corners of the cell of prod_axes (1 - w_a or w_a) f(corner),
 // with the view axis read inside the ray's own half (sky or ground), so that no value is ever
@@ -14,15 +14,15 @@
 
 namespace skyrender {
 
-// Node counts of one 4D table, stored [r][mu_s][nu][mu] (mu fastest: both halves, ground first).
+// Node counts of one 4D table, stored [r][mu_s][phi][mu] (mu fastest: both halves, ground first).
 struct TableAxes {
-  int r, mu_s, nu, mu;
-  std::size_t count() const { return static_cast<std::size_t>(r) * mu_s * nu * mu; }
-  void split(std::size_t idx, int& ir, int& is, int& inu, int& imu) const {
+  int r, mu_s, phi, mu;
+  std::size_t count() const { return static_cast<std::size_t>(r) * mu_s * phi * mu; }
+  void split(std::size_t idx, int& ir, int& is, int& iphi, int& imu) const {
     imu = static_cast<int>(idx % mu);
     idx /= mu;
-    inu = static_cast<int>(idx % nu);
-    idx /= nu;
+    iphi = static_cast<int>(idx % phi);
+    idx /= phi;
     is = static_cast<int>(idx % mu_s);
     ir = static_cast<int>(idx / mu_s);
   }
@@ -46,9 +46,12 @@ class TableReader {
   void read(double r, double mu, double mu_s, double nu, bool meets_ground, float out[3]) const {
     int ir, is, inu, imu;
     float wr, ws, wnu, wmu;
+    // The azimuth of the view from the sun's: cos phi = (nu - mu mu_s) / sqrt((1 - mu^2)(1 - mu_s^2)).
+    const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s * mu_s)));
+    const double cos_phi = sines > 1e-12 ? std::clamp((nu - mu * mu_s) / sines, -1.0, 1.0) : 1.0;
     axis_cell(static_cast<float>(unit_from_radius(r, Rg_, H_)), a_.r, ir, wr);
     axis_cell(static_cast<float>(unit_from_sun_cosine(mu_s, mu_s_min_, Rg_, Rt_, H_)), a_.mu_s, is, ws);
-    axis_cell(static_cast<float>(std::acos(std::clamp(nu, -1.0, 1.0)) * (1.0 / kPi)), a_.nu, inu, wnu);
+    axis_cell(static_cast<float>(std::acos(cos_phi) * (1.0 / kPi)), a_.phi, inu, wnu);
     const int half = a_.mu / 2;
     axis_cell(static_cast<float>(unit_from_view_cosine(r, mu, meets_ground, Rg_, Rt_, H_)), half, imu, wmu);
     if (!meets_ground) imu += half;
@@ -57,7 +60,7 @@ class TableReader {
       const int dr = c >> 2, ds = (c >> 1) & 1, dn = c & 1;
       const float w = (dr ? wr : 1.0f - wr) * (ds ? ws : 1.0f - ws) * (dn ? wnu : 1.0f - wnu);
       const std::size_t base =
-          3 * ((((static_cast<std::size_t>(ir + dr) * a_.mu_s + is + ds) * a_.nu + inu + dn) * a_.mu) + imu);
+          3 * ((((static_cast<std::size_t>(ir + dr) * a_.mu_s + is + ds) * a_.phi + inu + dn) * a_.mu) + imu);
       const float* p = v_ + base;
       for (int k = 0; k < 3; ++k) acc[k] += w * (p[k] * (1.0f - wmu) + p[k + 3] * wmu);
     }
