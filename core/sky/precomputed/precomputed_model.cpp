@@ -6,18 +6,21 @@
 #include <cstdio>
 #include <sstream>
 
+#include <tbb/parallel_for.h>
+
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/fnv1a.h"
 #include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
 #include "core/radiative/table_cache.h"
+#include "core/radiative/float_spectrum.h"
+#include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
 
 TableAxes main_axes(const PrecomputedSizes& s) { return {s.r, s.mu_s, s.phi, s.mu}; }
-TableAxes mie_axes(const PrecomputedSizes& s) { return {s.mie_r, s.mie_mu_s, s.mie_phi, s.mie_mu}; }
 
 std::string hex64(std::uint64_t v) {
   char b[24];
@@ -60,14 +63,13 @@ void PrecomputedModel::load_or_build() {
   const auto start = std::chrono::steady_clock::now();
   const std::string key = table_key();
   const PrecomputedSizes& s = settings_.sizes;
-  const std::size_t want_main = 3 * main_axes(s).count(), want_mie = 3 * mie_axes(s).count();
-  const std::size_t want_depth = 3 * static_cast<std::size_t>(s.trans_r) * s.trans_mu;
+  const std::size_t want_main = 3 * main_axes(s).count();
   const std::filesystem::path file =
       settings_.cache_dir.empty() ? std::filesystem::path() : settings_.cache_dir / ("precomputed-" + hex64(fnv1a64(key)) + ".bin");
   if (!file.empty() && std::filesystem::exists(file)) {
     try {
       PrecomputedTables t = PrecomputedTables::deserialize(read_file(file), key, file.string());
-      if (t.rest.size() == want_main && t.ground.size() == want_main && t.mie.size() == want_mie && t.depth.size() == want_depth) {
+      if (t.air.size() == 2 * want_main && t.ground.size() == want_main) {
         t.sizes = s;
         t.radii = {atm_.ground_radius_m(), atm_.top_radius_m()};
         t.aerosol_g = atm_.parameters().aerosol_g;
@@ -90,9 +92,21 @@ void PrecomputedModel::load_or_build() {
     }
   }
   const BrunetonRadii& b = tables_->radii;
-  rest_ = std::make_unique<TableReader>(tables_->rest, main_axes(s), b, s.min_sun_cosine);
-  ground_ = std::make_unique<TableReader>(tables_->ground, main_axes(s), b, s.min_sun_cosine);
-  mie_ = std::make_unique<TableReader>(tables_->mie, mie_axes(s), b, s.min_sun_cosine);
+  air_ = std::make_unique<TableReader<6>>(tables_->air, main_axes(s), b, s.min_sun_cosine);
+  ground_ = std::make_unique<TableReader<3>>(tables_->ground, main_axes(s), b, s.min_sun_cosine);
+  // rgb_transmittance(T) = clamp(rgb(T sun) / rgb(sun)) is linear in T before the clamp: channel c
+  // is sum_lambda w_c(lambda) T(lambda), w_c(lambda) = rgb(sun(lambda) at lambda alone)_c / rgb(sun)_c.
+  const Spectrum& sun = solar_irradiance_W_m2_nm();
+  const Rgb white = spectrum_to_rgb(sun);
+  transmittance_weights_.assign(3 * kSpectrumSamples, 0.0f);
+  for (std::size_t i = 0; i < kSpectrumSamples; ++i) {
+    Spectrum e(0.0);
+    e[i] = sun[i];
+    const Rgb c = spectrum_to_rgb(e);
+    transmittance_weights_[i] = c.r / white.r;
+    transmittance_weights_[kSpectrumSamples + i] = c.g / white.g;
+    transmittance_weights_[2 * kSpectrumSamples + i] = c.b / white.b;
+  }
   build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -100,9 +114,12 @@ bool PrecomputedModel::prepare(const SkyConditions& c) {
   if (last_ && *last_ == c) return false;
   if (auto why = refuse(c)) throw InputError(*why);
   if (!tables_) load_or_build();
+  const auto start = std::chrono::steady_clock::now();
   r_m_ = std::clamp(atm_.ground_radius_m() + c.observer_altitude_m, atm_.ground_radius_m(), atm_.top_radius_m());
   mu_s_ = std::cos(c.sun_zenith_rad);
   sin_s_ = std::sin(c.sun_zenith_rad);
+  build_frame_tables();
+  prepare_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   last_ = c;
   ++rebuild_count_;
   return true;
@@ -114,64 +131,52 @@ static double cornette_shanks(double g, double nu) {
   return 3.0 / (8.0 * kPi) * (1.0 - g2) / (2.0 + g2) * (1.0 + nu * nu) / (x * std::sqrt(x));
 }
 
-void PrecomputedModel::air(double r, double mu, double mu_s, double nu, bool meets_ground, float phase, float out[3]) const {
-  float m[3];
-  rest_->read(r, mu, mu_s, nu, meets_ground, out);
-  mie_->read(r, mu, mu_s, nu, meets_ground, m);
-  for (int k = 0; k < 3; ++k) out[k] += phase * m[k];
+void PrecomputedModel::air(double r, double mu, double mu_s, double nu, bool meets_ground, float out[6]) const {
+  air_->read(r, mu, mu_s, nu, meets_ground, out);
 }
 
-// tau(r, mu): bilinear in (u_r, x_mu) of the sky half's mapping.
-void PrecomputedModel::depth_to_top(double r, double mu, float out[3]) const {
-  const PrecomputedSizes& s = tables_->sizes;
-  const BrunetonRadii& b = tables_->radii;
-  const double H = b.horizon_top_m();
-  int ir, imu;
-  float wr, wmu;
-  axis_cell(static_cast<float>(unit_from_radius(r, b.ground_m, H)), s.trans_r, ir, wr);
-  axis_cell(static_cast<float>(unit_from_view_cosine(r, mu, false, b.ground_m, b.top_m, H)), s.trans_mu, imu, wmu);
-  const float* p0 = tables_->depth.data() + 3 * (static_cast<std::size_t>(ir) * s.trans_mu + imu);
-  const float* p1 = p0 + 3 * s.trans_mu;
-  for (int k = 0; k < 3; ++k)
-    out[k] = (p0[k] * (1.0f - wmu) + p0[k + 3] * wmu) * (1.0f - wr) + (p1[k] * (1.0f - wmu) + p1[k + 3] * wmu) * wr;
-}
-
-void PrecomputedModel::sky_of(double mu, double nu, float out[3]) const {
-  const bool meets = ray_meets_ground(r_m_, mu, atm_.ground_radius_m());
-  const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
-  air(r_m_, mu, mu_s_, nu, meets, phase, out);
-  if (meets) {
-    float g[3];
-    ground_->read(r_m_, mu, mu_s_, nu, true, g);
-    for (int k = 0; k < 3; ++k) out[k] += g[k];
+// The transmittance of the segment x -> y from the exact additivity of the optical columns N
+// (molecular, aerosol, ozone) along a ray: N(x, y) = N_top(x) - N_top(y) for rays to the top,
+// N_top(y, -v) - N_top(x, -v) for rays to the ground (Bruneton's reversal), N_top from the
+// atmosphere's own column table (core/atmosphere/optical_column_table.h); then the spectral
+// T(lambda) = exp(-tau(lambda)) collapsed to Rgb as the reference collapses it (rgb_transmittance,
+// as a dot product). Why not a table of Rgb transmittance to the top: that collapse is not
+// multiplicative, so its ratio was 0.925 instead of 0.995 for a 200 m segment 1 deg below the
+// horizon at 3 km.
+void PrecomputedModel::transmittance_of(double mu, double d, bool meets_ground, float transmittance[3]) const {
+  const double r = r_m_;
+  const double r_y = std::clamp(std::sqrt(std::max(0.0, d * d + 2.0 * r * mu * d + r * r)), atm_.ground_radius_m(), atm_.top_radius_m());
+  const double mu_y = std::clamp((r * mu + d) / r_y, -1.0, 1.0);
+  const OpticalColumnTable& columns = atm_.column_table();
+  const OpticalColumns n = meets_ground ? columns.to_top(r_y, -mu_y) - columns.to_top(r, -mu)
+                                        : columns.to_top(r, mu) - columns.to_top(r_y, mu_y);
+  const float nm = static_cast<float>(std::max(0.0, n.molecular_m)), na = static_cast<float>(std::max(0.0, n.aerosol_m)),
+              no = static_cast<float>(std::max(0.0, n.ozone_m));
+  const Spectrum& bR = atm_.rayleigh_scattering_ground();
+  const Spectrum& bA = atm_.aerosol_extinction_ground();
+  const Spectrum& bO = atm_.ozone_absorption_peak();
+  float acc[3] = {0.0f, 0.0f, 0.0f};
+  for (std::size_t i = 0; i < kSpectrumSamples; ++i) {
+    const float t = exp_neg(static_cast<float>(bR[i]) * nm + static_cast<float>(bA[i]) * na + static_cast<float>(bO[i]) * no);
+    for (int c = 0; c < 3; ++c) acc[c] += transmittance_weights_[c * kSpectrumSamples + i] * t;
   }
-  for (int k = 0; k < 3; ++k) out[k] = std::max(out[k], 0.0f);
+  for (int c = 0; c < 3; ++c) transmittance[c] = std::clamp(acc[c], 0.0f, 1.0f);
 }
 
-// One ray's segment of length d (already clipped), read in the half of `meets_ground`:
+// The in-scatter of one ray's segment of length d (already clipped), read in the half of
+// `meets_ground`, given the segment's transmittance T, as its rest and single-Mie parts:
 //   y: r_y = sqrt(d^2 + 2 r mu d + r^2), mu_y = (r mu + d) / r_y, mu_s_y = (r mu_s + d nu) / r_y;
-//   tau(x, y) = tau(r, mu) - tau(r_y, mu_y) upward, tau(r_y, -mu_y) - tau(r, -mu) for rays to the ground;
-//   S(x, y) = max(S(x) - T(x, y) S(y), 0).
-void PrecomputedModel::segment_along(double mu, double nu, double d, bool meets_ground, float phase, float transmittance[3],
-                                     float inscatter[3]) const {
+//   S(x, y) = S(x) - T(x, y) S(y)   (part by part; the sum is clamped at 0 where it is used).
+void PrecomputedModel::inscatter_along(double mu, double nu, double d, bool meets_ground, const float transmittance[3],
+                                       float parts[6]) const {
   const double r = r_m_, Rg = atm_.ground_radius_m();
   const double r_y = std::clamp(std::sqrt(std::max(0.0, d * d + 2.0 * r * mu * d + r * r)), Rg, atm_.top_radius_m());
   const double mu_y = std::clamp((r * mu + d) / r_y, -1.0, 1.0);
   const double mu_s_y = std::clamp((r * mu_s_ + d * nu) / r_y, -1.0, 1.0);
-  float tx[3], ty[3];
-  if (meets_ground) {
-    depth_to_top(r_y, -mu_y, ty);
-    depth_to_top(r, -mu, tx);
-    for (int k = 0; k < 3; ++k) transmittance[k] = std::exp(-std::max(0.0f, ty[k] - tx[k]));
-  } else {
-    depth_to_top(r, mu, tx);
-    depth_to_top(r_y, mu_y, ty);
-    for (int k = 0; k < 3; ++k) transmittance[k] = std::exp(-std::max(0.0f, tx[k] - ty[k]));
-  }
-  float sx[3], sy[3];
-  air(r, mu, mu_s_, nu, meets_ground, phase, sx);
-  air(r_y, mu_y, mu_s_y, nu, meets_ground, phase, sy);
-  for (int k = 0; k < 3; ++k) inscatter[k] = std::max(0.0f, sx[k] - transmittance[k] * sy[k]);
+  float sx[6], sy[6];
+  air(r, mu, mu_s_, nu, meets_ground, sx);
+  air(r_y, mu_y, mu_s_y, nu, meets_ground, sy);
+  for (int k = 0; k < 6; ++k) parts[k] = sx[k] - transmittance[k % 3] * sy[k];
 }
 
 void PrecomputedModel::segment_of(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const {
@@ -181,42 +186,191 @@ void PrecomputedModel::segment_of(double mu, double nu, double length_m, float t
   const bool meets = ray_meets_ground(r, mu, Rg);
   const double d = std::min(length_m, atm_.distance_to_boundary_m(r, mu));
   if (!(d > 0.0)) return;
+  transmittance_of(mu, d, meets, transmittance);
   const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
   const double q = Rg / r, mu_h = -std::sqrt(std::max(0.0, 1.0 - q * q));
   const double eps = settings_.horizon_band;
-  if (std::abs(mu - mu_h) >= eps) {
-    segment_along(mu, nu, d, meets, phase, transmittance, inscatter);
-    return;
+  float p[6];
+  if (!(std::abs(mu - mu_h) < eps)) {
+    inscatter_along(mu, nu, d, meets, transmittance, p);
+  } else {
+    // Near the horizon: the blend of the rays mu_h - eps (to the ground) and mu_h + eps (to the
+    // top) of the same length, weight a = (mu - mu_h + eps) / (2 eps) (Bruneton & Neyret 2008).
+    const float a = static_cast<float>((mu - mu_h + eps) / (2.0 * eps));
+    float p0[6], p1[6];
+    inscatter_along(mu_h - eps, nu, d, true, transmittance, p0);
+    inscatter_along(mu_h + eps, nu, d, false, transmittance, p1);
+    for (int k = 0; k < 6; ++k) p[k] = p0[k] * (1.0f - a) + p1[k] * a;
   }
-  // Near the horizon: the blend of the rays mu_h - eps (to the ground) and mu_h + eps (to the top)
-  // of the same length, weight a = (mu - mu_h + eps) / (2 eps) (Bruneton & Neyret 2008).
-  const float a = static_cast<float>((mu - mu_h + eps) / (2.0 * eps));
-  float t0[3], s0[3], t1[3], s1[3];
-  segment_along(mu_h - eps, nu, d, true, phase, t0, s0);
-  segment_along(mu_h + eps, nu, d, false, phase, t1, s1);
+  for (int k = 0; k < 3; ++k) inscatter[k] = std::max(0.0f, p[k] + phase * p[k + 3]);
+}
+
+void PrecomputedModel::sky_of(double mu, double nu, float out[3]) const {
+  const bool meets = ray_meets_ground(r_m_, mu, atm_.ground_radius_m());
+  const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
+  float a[6], g[3] = {0.0f, 0.0f, 0.0f};
+  air(r_m_, mu, mu_s_, nu, meets, a);
+  if (meets) ground_->read(r_m_, mu, mu_s_, nu, true, g);
+  for (int k = 0; k < 3; ++k) out[k] = std::max(0.0f, a[k] + phase * a[k + 3] + g[k]);
+}
+
+// The frame tables (frame_tables.h).
+void PrecomputedModel::build_frame_tables() {
+  const PrecomputedSizes& s = tables_->sizes;
+  const BrunetonRadii& b = tables_->radii;
+  const double H = b.horizon_top_m();
+  FrameTables& f = frame_;
+  // Sky slice: the bilinear weights of (u_r, u_mu_s) on the 4D grid, once.
+  int ir, is;
+  float wr, ws;
+  axis_cell(static_cast<float>(unit_from_radius(r_m_, b.ground_m, H)), s.r, ir, wr);
+  axis_cell(static_cast<float>(unit_from_sun_cosine(mu_s_, s.min_sun_cosine, b.ground_m, b.top_m, H)), s.mu_s, is, ws);
+  f.sky_mu = s.mu, f.sky_phi = s.phi;
+  f.sky.assign(9 * static_cast<std::size_t>(s.mu) * s.phi, 0.0f);
+  for (int c = 0; c < 4; ++c) {
+    const int dr = c >> 1, ds = c & 1;
+    const float w = (dr ? wr : 1.0f - wr) * (ds ? ws : 1.0f - ws);
+    const std::size_t base = (static_cast<std::size_t>(ir + dr) * s.mu_s + is + ds) * s.phi * s.mu;
+    for (int iphi = 0; iphi < s.phi; ++iphi) {
+      for (int imu = 0; imu < s.mu; ++imu) {
+        const std::size_t node = base + static_cast<std::size_t>(iphi) * s.mu + imu;
+        float* out = f.sky.data() + 9 * (static_cast<std::size_t>(imu) * s.phi + iphi);
+        const float* a = tables_->air.data() + 6 * node;
+        const float* g = tables_->ground.data() + 3 * node;
+        for (int k = 0; k < 6; ++k) out[k] += w * a[k];
+        for (int k = 0; k < 3; ++k) out[6 + k] += w * g[k];
+      }
+    }
+  }
+  // Segment table.
+  f.sizes = settings_.frame;
+  const int half = f.sizes.rows_per_half, rows = 2 * half, cols = f.sizes.columns, nd = f.sizes.distances;
+  f.row_length_m.assign(rows, 0.0);
+  f.segment.assign(9 * static_cast<std::size_t>(rows) * cols * nd, 0.0f);
+  const double Rg = b.ground_m, q = Rg / r_m_, mu_h = -std::sqrt(std::max(0.0, 1.0 - q * q));
+  std::vector<double> row_mu(rows);
+  for (int row = 0; row < rows; ++row) {
+    const bool ground = row < half;
+    double mu = view_cosine_from_unit(static_cast<double>(ground ? row : row - half) / (half - 1), r_m_, ground, b);
+    mu = std::clamp(ground ? std::min(mu, mu_h - 1e-7) : std::max(mu, mu_h + 1e-7), -1.0, 1.0);
+    row_mu[row] = mu;
+    f.row_length_m[row] = std::max(0.0, atm_.distance_to_boundary_m(r_m_, mu));
+  }
+  tbb::parallel_for(0, rows, [&](int row) {
+    const bool ground = row < half;
+    const double mu = row_mu[row], D = f.row_length_m[row];
+    const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s_ * mu_s_)));
+    for (int j = 0; j < nd; ++j) {
+      const double x = static_cast<double>(j) / (nd - 1), d = D * x * x;
+      float t[3] = {1.0f, 1.0f, 1.0f};
+      if (d > 0.0) transmittance_of(mu, d, ground, t);
+      for (int col = 0; col < cols; ++col) {
+        const double nu = std::clamp(mu * mu_s_ + sines * std::cos(kPi * col / (cols - 1)), -1.0, 1.0);
+        float p[6] = {0, 0, 0, 0, 0, 0};
+        if (d > 0.0) inscatter_along(mu, nu, d, ground, t, p);
+        float* out = f.segment.data() + 9 * ((static_cast<std::size_t>(row) * cols + col) * nd + j);
+        out[0] = t[0], out[1] = t[1], out[2] = t[2];
+        for (int k = 0; k < 6; ++k) out[3 + k] = p[k];
+      }
+    }
+  });
+}
+
+void PrecomputedModel::view_units(double mu, double nu, bool meets_ground, float& u_mu, float& u_phi) const {
+  const BrunetonRadii& b = tables_->radii;
+  u_mu = static_cast<float>(unit_from_view_cosine(r_m_, mu, meets_ground, b.ground_m, b.top_m, b.horizon_top_m()));
+  const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s_ * mu_s_)));
+  const double cos_phi = sines > 1e-12 ? std::clamp((nu - mu * mu_s_) / sines, -1.0, 1.0) : 1.0;
+  u_phi = static_cast<float>(std::acos(cos_phi) * (1.0 / kPi));
+}
+
+// L = rest + P_M(nu) M [+ ground], bilinear in the slice's (u_mu, u_phi).
+void PrecomputedModel::read_sky(double mu, double nu, float out[3]) const {
+  const FrameTables& f = frame_;
+  const bool meets = ray_meets_ground(r_m_, mu, atm_.ground_radius_m());
+  float u_mu, u_phi, wm, wp;
+  view_units(mu, nu, meets, u_mu, u_phi);
+  int im, ip;
+  const int half = f.sky_mu / 2;
+  axis_cell(u_mu, half, im, wm);
+  if (!meets) im += half;
+  axis_cell(u_phi, f.sky_phi, ip, wp);
+  float acc[9] = {};
+  for (int c = 0; c < 4; ++c) {
+    const int dm = c >> 1, dp = c & 1;
+    const float w = (dm ? wm : 1.0f - wm) * (dp ? wp : 1.0f - wp);
+    const float* v = f.sky.data() + 9 * (static_cast<std::size_t>(im + dm) * f.sky_phi + ip + dp);
+    for (int k = 0; k < 9; ++k) acc[k] += w * v[k];
+  }
+  const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
+  for (int k = 0; k < 3; ++k) out[k] = std::max(0.0f, acc[k] + phase * acc[k + 3] + (meets ? acc[k + 6] : 0.0f));
+}
+
+// Trilinear in the segment table: rows of the ray's half, columns by azimuth, and per row the
+// distance coordinate x = sqrt(min(d / D_row, 1)) (n - 1).
+void PrecomputedModel::read_segment(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const {
+  for (int k = 0; k < 3; ++k) transmittance[k] = 1.0f, inscatter[k] = 0.0f;
+  if (!(length_m > 0.0)) return;
+  const FrameTables& f = frame_;
+  const bool meets = ray_meets_ground(r_m_, mu, atm_.ground_radius_m());
+  float u_mu, u_phi, wm, wp;
+  view_units(mu, nu, meets, u_mu, u_phi);
+  const int half = f.sizes.rows_per_half, cols = f.sizes.columns, nd = f.sizes.distances;
+  int im, ip;
+  axis_cell(u_mu, half, im, wm);
+  if (!meets) im += half;
+  axis_cell(u_phi, cols, ip, wp);
+  float acc[9] = {};
+  for (int dm = 0; dm < 2; ++dm) {
+    const double D = f.row_length_m[im + dm];
+    const float x = D > 0.0 ? static_cast<float>(std::sqrt(std::min(length_m / D, 1.0))) : 0.0f;
+    int j;
+    float wj;
+    axis_cell(x, nd, j, wj);
+    for (int dp = 0; dp < 2; ++dp) {
+      const float w = (dm ? wm : 1.0f - wm) * (dp ? wp : 1.0f - wp);
+      const float* v = f.segment.data() + 9 * ((static_cast<std::size_t>(im + dm) * cols + ip + dp) * nd + j);
+      for (int k = 0; k < 9; ++k) acc[k] += w * (v[k] * (1.0f - wj) + v[k + 9] * wj);
+    }
+  }
+  const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
   for (int k = 0; k < 3; ++k) {
-    transmittance[k] = t0[k] * (1.0f - a) + t1[k] * a;
-    inscatter[k] = s0[k] * (1.0f - a) + s1[k] * a;
+    transmittance[k] = std::clamp(acc[k], 0.0f, 1.0f);
+    inscatter[k] = std::max(0.0f, acc[3 + k] + phase * acc[6 + k]);
   }
 }
 
-Rgb PrecomputedModel::sky_radiance(const glm::dvec3& v) const {
+static glm::dvec3 unit(const glm::dvec3& v) {
   const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-  const glm::dvec3 u = len > 0.0 ? v / len : glm::dvec3(0, 0, 1);
+  return len > 0.0 ? v / len : glm::dvec3(0, 0, 1);
+}
+
+Rgb PrecomputedModel::sky_radiance(const glm::dvec3& v) const {
+  const glm::dvec3 u = unit(v);
+  float c[3];
+  read_sky(u.z, u.x * sin_s_ + u.z * mu_s_, c);
+  return {c[0], c[1], c[2]};
+}
+
+SegmentLight PrecomputedModel::segment(const glm::dvec3& v, double length_m) const {
+  const glm::dvec3 u = unit(v);
+  float t[3], s[3];
+  read_segment(u.z, u.x * sin_s_ + u.z * mu_s_, length_m, t, s);
+  return {{t[0], t[1], t[2]}, {s[0], s[1], s[2]}};
+}
+
+Rgb PrecomputedModel::sky_radiance_direct(const glm::dvec3& v) const {
+  const glm::dvec3 u = unit(v);
   float c[3];
   sky_of(u.z, u.x * sin_s_ + u.z * mu_s_, c);
   return {c[0], c[1], c[2]};
 }
 
-SegmentLight PrecomputedModel::segment(const glm::dvec3& v, double length_m) const {
-  const double len = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
-  const glm::dvec3 u = len > 0.0 ? v / len : glm::dvec3(0, 0, 1);
+SegmentLight PrecomputedModel::segment_direct(const glm::dvec3& v, double length_m) const {
+  const glm::dvec3 u = unit(v);
   float t[3], s[3];
   segment_of(u.z, u.x * sin_s_ + u.z * mu_s_, length_m, t, s);
-  SegmentLight out;
-  out.transmittance = {t[0], t[1], t[2]};
-  out.inscatter = {s[0], s[1], s[2]};
-  return out;
+  return {{t[0], t[1], t[2]}, {s[0], s[1], s[2]}};
 }
 
 void PrecomputedModel::sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const {

@@ -8,9 +8,10 @@
 //     S(x, y) = S(x) - T(x, y) S(y),   S = rest + P_M(nu) M   (Bruneton's difference)
 //   with Bruneton & Neyret 2008's treatment of near-horizontal segments (the difference of two
 //   nearly equal values there is replaced by the blend of the rays mu_h -+ eps).
-// prepare() only stores the observer's radius and the sun: nothing is built per frame. The tables
-// are built at the first prepare() (from the reference solver of the atmosphere, itself loaded
-// from or stored into the disk cache) or read from the disk cache.
+// prepare() derives the frame's small tables from them (frame_tables.h: a 2D sky slice and a 3D
+// segment table, well under 2 ms); the 4D tables are built once, at the first prepare() (from the
+// reference solver of the atmosphere, itself loaded from or stored into the disk cache), or read
+// from the disk cache.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -18,6 +19,7 @@
 
 #include "core/atmosphere/atmosphere.h"
 #include "core/sky/atmosphere_model.h"
+#include "core/sky/precomputed/frame_tables.h"
 #include "core/sky/precomputed/precomputed_tables.h"
 #include "core/sky/precomputed/table_lookup.h"
 
@@ -32,7 +34,8 @@ struct PrecomputedModelSettings {
   double reference_resolution_scale = 1.0;  // of the reference solver's own tables (coarser in tests)
   // Half-width (in mu) of the band around the geometric horizon where a segment is the blend of
   // the rays mu_h - eps and mu_h + eps (Bruneton & Neyret 2008; docs/precomputed-model.md).
-  double horizon_band = 0.004;
+  double horizon_band = 0.0;
+  FrameTableSizes frame{};
 };
 
 class PrecomputedModel : public AtmosphereModel {
@@ -58,26 +61,38 @@ class PrecomputedModel : public AtmosphereModel {
   bool loaded_from_cache() const { return from_cache_; }
   double build_seconds() const { return build_s_; }
   const PrecomputedTables& tables() const { return *tables_; }
+  // The direct answers from the 4D tables (what the frame tables interpolate; tests).
+  Rgb sky_radiance_direct(const glm::dvec3& view_sun_frame) const;
+  SegmentLight segment_direct(const glm::dvec3& view_sun_frame, double length_m) const;
+  double last_prepare_ms() const { return prepare_ms_; }
 
  private:
   Atmosphere atm_;
   PrecomputedModelSettings settings_;
   std::unique_ptr<PrecomputedTables> tables_;
-  std::unique_ptr<TableReader> rest_, ground_, mie_;
+  std::unique_ptr<TableReader<6>> air_;
+  std::unique_ptr<TableReader<3>> ground_;
+  FrameTables frame_;
+  std::vector<float> transmittance_weights_;  // [channel][wavelength]: rgb_transmittance as a dot product
+  double prepare_ms_ = 0.0;
   std::optional<SkyConditions> last_;
   double r_m_ = 0.0, mu_s_ = 1.0, sin_s_ = 0.0;
   bool from_cache_ = false;
   double build_s_ = 0.0;
 
   void load_or_build();
-  // S = rest + P_M(nu) M of the ray (r, mu) without the ground, Rgb as three floats.
-  void air(double r, double mu, double mu_s, double nu, bool meets_ground, float phase, float out[3]) const;
-  // Optical depth to the top of a ray that misses the ground.
-  void depth_to_top(double r, double mu, float out[3]) const;
-  // The segment for one direction (unit, sun frame) and length.
+  void build_frame_tables();
+  // rest and M of the ray (r, mu) without the ground: six floats.
+  void air(double r, double mu, double mu_s, double nu, bool meets_ground, float out[6]) const;
+  // (u_mu, u_phi) of a view for the frame's observer.
+  void view_units(double mu, double nu, bool meets_ground, float& u_mu, float& u_phi) const;
+  // The segment for one direction (unit, sun frame) and length, and its two parts.
   void segment_of(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const;
-  void segment_along(double mu, double nu, double length_m, bool meets_ground, float phase, float transmittance[3],
-                     float inscatter[3]) const;
+  void transmittance_of(double mu, double d, bool meets_ground, float transmittance[3]) const;
+  // rest and M parts of S(x, y) for the segment's transmittance.
+  void inscatter_along(double mu, double nu, double d, bool meets_ground, const float transmittance[3], float parts[6]) const;
+  void read_sky(double mu, double nu, float out[3]) const;
+  void read_segment(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const;
   void sky_of(double mu, double nu, float out[3]) const;
 };
 

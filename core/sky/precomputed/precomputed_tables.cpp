@@ -9,7 +9,6 @@
 #include "core/common/error.h"
 #include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
-#include "core/radiative/view_table.h"
 #include "core/sky/precomputed/table_lookup.h"
 #include "core/spectral/spectral_data.h"
 
@@ -19,7 +18,7 @@ namespace {
 // Table nodes sit this far (in mu) on their side of the geometric horizon, so that the horizon
 // node of the sky half is a ray that misses the ground and that of the ground half one that meets it.
 constexpr double kHorizonOffset = 1e-7;
-constexpr char kMagic[8] = {'S', 'K', 'Y', 'P', 'R', 'E', '0', '1'};
+constexpr char kMagic[8] = {'S', 'K', 'Y', 'P', 'R', 'E', '0', '2'};
 
 // The state of the node (i_r, i_mu_s, i_phi, i_mu) of a grid: r, mu, mu_s and
 // nu = mu mu_s + sqrt((1 - mu^2)(1 - mu_s^2)) cos phi, phi = pi i_phi / (n_phi - 1) the view's
@@ -89,13 +88,13 @@ FloatSpectrum single_mie_without_phase(const ReferenceSolver& solver, const Node
 std::string PrecomputedSizes::describe() const {
   return "r" + std::to_string(r) + " mu" + std::to_string(mu) + " mu_s" + std::to_string(mu_s) + " phi" + std::to_string(phi) +
          " mie r" + std::to_string(mie_r) + " mu" + std::to_string(mie_mu) + " mu_s" + std::to_string(mie_mu_s) + " phi" +
-         std::to_string(mie_phi) + " transmittance r" + std::to_string(trans_r) + " mu" + std::to_string(trans_mu);
+         std::to_string(mie_phi);
 }
 
 PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const PrecomputedSizes& sizes) {
   const Atmosphere& atm = solver.atmosphere();
   if (sizes.r < 2 || sizes.mu < 4 || sizes.mu % 2 || sizes.mu_s < 2 || sizes.phi < 2 || sizes.mie_r < 2 || sizes.mie_mu < 4 ||
-      sizes.mie_mu % 2 || sizes.mie_mu_s < 2 || sizes.mie_phi < 2 || sizes.trans_r < 2 || sizes.trans_mu < 2)
+      sizes.mie_mu % 2 || sizes.mie_mu_s < 2 || sizes.mie_phi < 2 )
     throw InputError("precomputed: table sizes must have >= 2 nodes per axis and an even number of view nodes (>= 4)");
   PrecomputedTables t;
   t.sizes = sizes;
@@ -104,32 +103,20 @@ PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const 
   const TableAxes main_axes{sizes.r, sizes.mu_s, sizes.phi, sizes.mu};
   const TableAxes mie_axes{sizes.mie_r, sizes.mie_mu_s, sizes.mie_phi, sizes.mie_mu};
 
-  // Optical depth to the top over the sky half of the view axis (rays that miss the ground).
-  t.depth.assign(3 * static_cast<std::size_t>(sizes.trans_r) * sizes.trans_mu, 0.0f);
-  tbb::parallel_for(0, sizes.trans_r * sizes.trans_mu, [&](int idx) {
-    const int ir = idx / sizes.trans_mu, imu = idx % sizes.trans_mu;
-    const double r = radius_from_unit(static_cast<double>(ir) / (sizes.trans_r - 1), t.radii);
-    const double q = t.radii.ground_m / r;
-    double mu = view_cosine_from_unit(static_cast<double>(imu) / (sizes.trans_mu - 1), r, false, t.radii);
-    mu = std::clamp(std::max(mu, -std::sqrt(std::max(0.0, 1.0 - q * q)) + kHorizonOffset), -1.0, 1.0);
-    const Rgb c = rgb_transmittance(atm.transmittance_to_top(r, mu));
-    put_rgb(t.depth, idx, {-std::log(std::max(c.r, 1e-30f)), -std::log(std::max(c.g, 1e-30f)), -std::log(std::max(c.b, 1e-30f))});
-  });
-
   // M first (rest subtracts it).
-  t.mie.assign(3 * mie_axes.count(), 0.0f);
+  std::vector<float> mie(3 * mie_axes.count(), 0.0f);
   tbb::parallel_for(std::size_t{0}, mie_axes.count(), [&](std::size_t idx) {
     int ir, is, inu, imu;
     mie_axes.split(idx, ir, is, inu, imu);
     const NodeRay n = node_ray(mie_axes, t.radii, sizes.min_sun_cosine, ir, is, inu, imu);
-    put_rgb(t.mie, idx, spectrum_to_rgb(single_mie_without_phase(solver, n).to_spectrum()));
+    put_rgb(mie, idx, spectrum_to_rgb(single_mie_without_phase(solver, n).to_spectrum()));
   });
 
   // rest and ground: one solver ray per node, with the ground; the observer's last cumulative
   // in-scatter is the ray's without the ground.
-  t.rest.assign(3 * main_axes.count(), 0.0f);
+  t.air.assign(6 * main_axes.count(), 0.0f);
   t.ground.assign(3 * main_axes.count(), 0.0f);
-  const TableReader mie_reader(t.mie, mie_axes, t.radii, sizes.min_sun_cosine);
+  const TableReader<3> mie_reader(mie, mie_axes, t.radii, sizes.min_sun_cosine);
   tbb::parallel_for(std::size_t{0}, main_axes.count(), [&](std::size_t idx) {
     int ir, is, inu, imu;
     main_axes.split(idx, ir, is, inu, imu);
@@ -142,7 +129,9 @@ PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const 
     float m[3];
     mie_reader.read(n.r, n.mu, n.mu_s, n.nu, n.meets_ground, m);
     const float p = static_cast<float>(atm.aerosol_phase(n.nu));
-    put_rgb(t.rest, idx, {air_rgb.r - p * m[0], air_rgb.g - p * m[1], air_rgb.b - p * m[2]});
+    float* a = t.air.data() + 6 * idx;
+    a[0] = air_rgb.r - p * m[0], a[1] = air_rgb.g - p * m[1], a[2] = air_rgb.b - p * m[2];
+    a[3] = m[0], a[4] = m[1], a[5] = m[2];
     put_rgb(t.ground, idx, {std::max(0.0f, ground_rgb.r), std::max(0.0f, ground_rgb.g), std::max(0.0f, ground_rgb.b)});
   });
   return t;
@@ -163,7 +152,7 @@ std::string PrecomputedTables::serialize(const std::string& key) const {
   const std::uint64_t key_size = key.size();
   append(s, &key_size, sizeof key_size);
   s += key;
-  for (const std::vector<float>* v : {&rest, &ground, &mie, &depth}) append_floats(s, *v);
+  for (const std::vector<float>* v : {&air, &ground}) append_floats(s, *v);
   return s;
 }
 
@@ -183,7 +172,7 @@ PrecomputedTables PrecomputedTables::deserialize(const std::string& bytes, const
     throw InputError(origin + ": precomputed tables of other inputs");
   at += key_size;
   PrecomputedTables t;
-  for (std::vector<float>* v : {&t.rest, &t.ground, &t.mie, &t.depth}) {
+  for (std::vector<float>* v : {&t.air, &t.ground}) {
     std::uint64_t n = 0;
     take(&n, sizeof n);
     if (n > (bytes.size() - at) / sizeof(float)) throw InputError(origin + ": truncated precomputed tables");

@@ -2,24 +2,24 @@
 // PrecomputedTables: the reference solver's answers for every view ray of the atmosphere, built once
 // per atmosphere and read per pixel (the `precomputed` model, docs/precomputed-model.md).
 //
-// Three tables, in linear Rec.709 (spectrum_to_rgb of the solver's spectra: the in-scatter is
+// Two tables, in linear Rec.709 (spectrum_to_rgb of the solver's spectra: the in-scatter is
 // linear in the spectrum, so collapsing after the spectral integral is exact for it):
 //
 //   * the in-scatter of the whole ray, S(r, mu, mu_s, nu) = integral_0^d T(0,t) J(t) dt to the top
 //     or the ground (no ground radiance), minus its single Mie part P_M(nu) M(...), stored as
-//     `rest` [r][mu_s][nu][mu]; and, for the rays that meet the ground, the ground's reflected
+//     `rest` [r][mu_s][phi][mu] (the third axis is the view's azimuth from the sun's); and, for the rays that meet the ground, the ground's reflected
 //     radiance T(x, ground) (albedo / pi) E_ground as `ground` on the same grid. Each node is one
 //     ray of ReferenceSolver::integrate (all orders, ozone, Earth's shadow: the reference's own
 //     physics, not a re-derivation of it), at Bruneton's coordinates (bruneton_mapping.h);
 //   * the single Mie scattering without its phase function,
 //       M(r, mu, mu_s, nu) = integral_0^d beta_a,sca(z) T(x, p) T_sun(p) E_sun dt,
-//     on a coarser grid of the same coordinates, so that the forward peak is applied per pixel at
+//     computed on a coarser grid of the same coordinates and stored interpolated to the nodes of
+//     rest, beside it (one read gives both), so that the forward peak is applied per pixel at
 //     the pixel's exact nu (Bruneton's treatment of single Mie): rest + P_M(nu) M. What rest
 //     subtracts at each node is P_M(nu_node) times M interpolated there, so the sum equals the
-//     solver's ray exactly at every node of rest whatever M's own error;
-//   * the optical depth to the top, tau(r, mu) = -ln rgb_transmittance(T_top(r, mu)) (the same
-//     collapse of a spectral transmittance to Rgb as the reference's view table), over rays that
-//     do not meet the ground.
+//     solver's ray exactly at every node of rest whatever M's own error.
+// Transmittance is not tabulated here: the atmosphere's own table of optical columns to the top
+// (core/atmosphere/optical_column_table.h) gives it exactly additively (precomputed_model.cpp).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,7 +34,6 @@ class ReferenceSolver;
 struct PrecomputedSizes {
   int r = 32, mu = 128, mu_s = 32, phi = 16;              // rest and ground; mu = both halves
   int mie_r = 16, mie_mu = 64, mie_mu_s = 16, mie_phi = 8;  // M
-  int trans_r = 64, trans_mu = 256;                      // tau to the top
   double min_sun_cosine = -0.2079116908177593;           // cos 102 deg: the table's last sun
   bool operator==(const PrecomputedSizes&) const = default;
   std::string describe() const;
@@ -45,11 +44,10 @@ struct PrecomputedTables {
   PrecomputedSizes sizes;
   BrunetonRadii radii;
   double aerosol_g = 0.8;
-  std::vector<float> rest, ground;  // 3 floats per node, [r][mu_s][nu][mu]
-  std::vector<float> mie;           // 3 floats per node, [r][mu_s][nu][mu] of the mie_ sizes
-  std::vector<float> depth;         // 3 floats per node, [r][mu] of the trans_ sizes
+  std::vector<float> air;     // 6 floats per node, rest Rgb then M Rgb (interpolated from its grid), [r][mu_s][phi][mu]
+  std::vector<float> ground;  // 3 floats per node, same grid
 
-  std::size_t bytes() const { return (rest.size() + ground.size() + mie.size() + depth.size()) * sizeof(float); }
+  std::size_t bytes() const { return (air.size() + ground.size()) * sizeof(float); }
   std::string serialize(const std::string& key) const;
   // Throws InputError (naming `origin`) when the bytes are not tables of this key.
   static PrecomputedTables deserialize(const std::string& bytes, const std::string& key, const std::string& origin);

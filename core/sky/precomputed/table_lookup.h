@@ -35,15 +35,17 @@ inline void axis_cell(float u, int n, int& i0, float& w) {
   w = x - static_cast<float>(i0);
 }
 
+// C floats per node (3: Rgb; 6: two Rgb values read together).
+template <int C>
 class TableReader {
  public:
   TableReader(const std::vector<float>& values, TableAxes axes, const BrunetonRadii& radii, double min_sun_cosine)
       : v_(values.data()), a_(axes), Rg_(radii.ground_m), Rt_(radii.top_m), H_(radii.horizon_top_m()), mu_s_min_(min_sun_cosine) {}
 
-  // The interpolated Rgb at the ray (r, mu, mu_s, nu), read in the half of `meets_ground`.
+  // The interpolated values at the ray (r, mu, mu_s, nu), read in the half of `meets_ground`.
   // The coordinates in double (r^2 - R_g^2 loses 2.4e6 m^2 in float at the ground, i.e. kilometres
   // of horizon distance), the values and weights in float.
-  void read(double r, double mu, double mu_s, double nu, bool meets_ground, float out[3]) const {
+  void read(double r, double mu, double mu_s, double nu, bool meets_ground, float out[C]) const {
     int ir, is, inu, imu;
     float wr, ws, wnu, wmu;
     // The azimuth of the view from the sun's: cos phi = (nu - mu mu_s) / sqrt((1 - mu^2)(1 - mu_s^2)).
@@ -55,16 +57,16 @@ class TableReader {
     const int half = a_.mu / 2;
     axis_cell(static_cast<float>(unit_from_view_cosine(r, mu, meets_ground, Rg_, Rt_, H_)), half, imu, wmu);
     if (!meets_ground) imu += half;
-    float acc[3] = {0.0f, 0.0f, 0.0f};
+    float acc[C] = {};
     for (int c = 0; c < 8; ++c) {
       const int dr = c >> 2, ds = (c >> 1) & 1, dn = c & 1;
       const float w = (dr ? wr : 1.0f - wr) * (ds ? ws : 1.0f - ws) * (dn ? wnu : 1.0f - wnu);
       const std::size_t base =
-          3 * ((((static_cast<std::size_t>(ir + dr) * a_.mu_s + is + ds) * a_.phi + inu + dn) * a_.mu) + imu);
+          C * ((((static_cast<std::size_t>(ir + dr) * a_.mu_s + is + ds) * a_.phi + inu + dn) * a_.mu) + imu);
       const float* p = v_ + base;
-      for (int k = 0; k < 3; ++k) acc[k] += w * (p[k] * (1.0f - wmu) + p[k + 3] * wmu);
+      for (int k = 0; k < C; ++k) acc[k] += w * (p[k] * (1.0f - wmu) + p[k + C] * wmu);
     }
-    out[0] = acc[0], out[1] = acc[1], out[2] = acc[2];
+    for (int k = 0; k < C; ++k) out[k] = acc[k];
   }
 
  private:

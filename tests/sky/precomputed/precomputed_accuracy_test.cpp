@@ -41,7 +41,7 @@ struct Stats {
 
 // Relative luminance error, the bench's metric, with a floor of 1e-3 of the case's zenith sky so
 // that the black sky of deep twilight is not divided by ~0.
-double relative_error(double a, double b, double floor) { return std::abs(a - b) / std::max(std::abs(b), floor); }
+double relative_error(double a, double b, double floor) { return std::abs(a - b) / std::max({std::abs(b), floor, 1e-9}); }
 
 class PrecomputedAccuracy : public ::testing::Test {
  protected:
@@ -85,7 +85,8 @@ TEST_F(PrecomputedAccuracy, SkyAgainstTheReference) {
           all.add(e);
         }
       }
-      std::printf("sky alt %6.0f m sun %4.1f deg: median %.4f p90 %.4f max %.4f\n", alt, sun, c.q(0.5), c.q(0.9), c.q(1.0));
+      std::printf("sky alt %6.0f m sun %4.1f deg: median %.4f p90 %.4f max %.4f (prepare %.2f ms)\n", alt, sun, c.q(0.5), c.q(0.9),
+                  c.q(1.0), model_->last_prepare_ms());
     }
   }
   std::printf("sky all: median %.4f p90 %.4f p99 %.4f\n", all.q(0.5), all.q(0.9), all.q(0.99));
@@ -96,6 +97,7 @@ TEST_F(PrecomputedAccuracy, SkyAgainstTheReference) {
 TEST_F(PrecomputedAccuracy, SegmentsAgainstTheReference) {
   const double Rg = solver_->atmosphere().ground_radius_m();
   Stats in_all, tr_all;
+  int printed = 0;
   for (double alt : {0.0, 500.0, 3000.0, 10000.0, 30000.0}) {
     for (double sun : {20.0, 60.0, 85.0, 93.0}) {
       model_->prepare({alt, sun * kDegToRad});
@@ -115,7 +117,7 @@ TEST_F(PrecomputedAccuracy, SegmentsAgainstTheReference) {
             const double e = relative_error(luminance(p.inscatter), luminance(ref_in), floor);
             const double et = std::abs(luminance(p.transmittance) - luminance(ref_t));
             in.add(e), in_all.add(e), tr.add(et), tr_all.add(et);
-            if (e > 0.2)
+            if (e > 0.5 && ++printed <= 40)
               std::printf("  worst: alt %.0f sun %.0f th %.1f ph %.0f d %.0f: %.4g vs %.4g (T %.4f vs %.4f)\n", alt, sun, th, ph, d,
                           luminance(p.inscatter), luminance(ref_in), luminance(p.transmittance), luminance(ref_t));
           }

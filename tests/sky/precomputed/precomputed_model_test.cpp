@@ -21,7 +21,6 @@ PrecomputedModelSettings coarse() {
   s.reference_resolution_scale = 0.6;
   s.sizes.r = 8, s.sizes.mu = 16, s.sizes.mu_s = 8, s.sizes.phi = 5;
   s.sizes.mie_r = 4, s.sizes.mie_mu = 8, s.sizes.mie_mu_s = 4, s.sizes.mie_phi = 3;
-  s.sizes.trans_r = 16, s.sizes.trans_mu = 32;
   return s;
 }
 
@@ -71,10 +70,8 @@ TEST(PrecomputedModel, CachedTablesAndNothingPerFrame) {
   PrecomputedModel b(AtmosphereParameters{}, coarse());
   EXPECT_TRUE(b.prepare({2000.0, 0.7}));
   EXPECT_TRUE(b.loaded_from_cache());
-  EXPECT_EQ(a.tables().rest, b.tables().rest);
+  EXPECT_EQ(a.tables().air, b.tables().air);
   EXPECT_EQ(a.tables().ground, b.tables().ground);
-  EXPECT_EQ(a.tables().mie, b.tables().mie);
-  EXPECT_EQ(a.tables().depth, b.tables().depth);
   EXPECT_EQ(b.rebuild_count(), 1u);
   EXPECT_TRUE(b.prepare({2100.0, 0.7}));
   EXPECT_EQ(b.rebuild_count(), 2u);
