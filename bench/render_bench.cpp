@@ -200,6 +200,7 @@ BENCHMARK_CAPTURE(BM_Frame, hoffman_preetham, std::string("hoffman-preetham"))->
 BENCHMARK_CAPTURE(BM_Frame, nielsen, std::string("nielsen"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_Frame, preetham, std::string("preetham"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_Frame, thesis, std::string("thesis"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_Frame, precomputed, std::string("precomputed"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_Frame, reference, std::string("reference"))->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
 BENCHMARK(BM_WriteExr)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WritePng)->Unit(benchmark::kMillisecond);

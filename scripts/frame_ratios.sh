@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${BIN:-build/bench/render_bench}; threads=${THREADS:-1}; rounds=${ROUNDS:-5}
 for r in $(seq $rounds); do
-  $bin --benchmark_filter="BM_Frame/(none|thesis|hoffman_preetham|nielsen|preetham)/$threads/" --benchmark_min_time=0.3 2>&1 | grep "^BM_Frame" | awk '{print $1, $2}'
+  $bin --benchmark_filter="BM_Frame/(none|thesis|hoffman_preetham|nielsen|preetham|precomputed)/$threads/" --benchmark_min_time=0.3 2>&1 | grep "^BM_Frame" | awk '{print $1, $2}'
 done | python3 -c "
 import sys, collections, statistics
 rounds=[]; cur={}
@@ -17,7 +17,7 @@ for l in sys.stdin:
     if m in cur: rounds.append(cur); cur={}
     cur[m]=float(t)
 rounds.append(cur)
-for m in ['hoffman_preetham','nielsen','preetham','thesis']:
+for m in ['hoffman_preetham','nielsen','preetham','thesis','precomputed']:
     rs=[r[m]/r['none'] for r in rounds if m in r and 'none' in r]
     print(f'{m:18s} ratio median {statistics.median(rs):.3f}  min {min(rs):.3f} max {max(rs):.3f}  (n={len(rs)})')
 print('none ms', [r.get('none') for r in rounds])

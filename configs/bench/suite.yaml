@@ -15,7 +15,7 @@ warmup_frames: 1           # per scene and model, untimed (>= 1)
 timed_frames: 9            # per scene and model (>= 5); the median is reported
 vertical_fov_deg: 60
 shadows: true              # occlusion rays toward the sun
-models: [reference, thesis, hoffman-preetham, nielsen, preetham, hosek-wilkie, cie-clear, cie-overcast, none]   # default: every model of the build
+models: [reference, precomputed, thesis, hoffman-preetham, nielsen, preetham, hosek-wilkie, cie-clear, cie-overcast, none]   # default: every model of the build
 truth: reference           # the errors are measured against this model's frame
 exposure_ev100: auto       # auto: per scene, EV100 = log2(median truth luminance * 100 / 12.5); or a number
 colour: {display: sRGB, view: Tone-mapped}   # of the embedded OCIO config

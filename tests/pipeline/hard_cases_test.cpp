@@ -116,12 +116,13 @@ TEST_P(HardCases, FiniteNonNegativeOrRefused) {
   EXPECT_GT(answered, 0) << "a model that refuses everything is not tested";
 }
 
-// The reference model rebuilds its tables for every condition (minutes for the grid): it runs in
-// the `slow` executable (SKYRENDER_HARD_CASES_SLOW), every other model in the fast one.
+// The reference model rebuilds its tables for every condition (minutes for the grid), and
+// `precomputed` builds its tables once per turbidity (about a minute each): they run in the `slow`
+// executable (SKYRENDER_HARD_CASES_SLOW), every other model in the fast one.
 std::vector<std::string> models_of_this_executable() {
   std::vector<std::string> names;
   for (const auto& n : available_model_names())
-    if ((n == "reference") == (SKYRENDER_HARD_CASES_SLOW != 0)) names.push_back(n);
+    if ((n == "reference" || n == "precomputed") == (SKYRENDER_HARD_CASES_SLOW != 0)) names.push_back(n);
   return names;
 }
 

@@ -14,10 +14,8 @@
 //                                    1 on the horizon ray;
 //     both linear in the distance to the ray's end, which puts half the nodes within a few degrees
 //     of the horizon, where the radiance changes fastest;
-//   u_mu_s = max(1 - a / A, 0) / (1 + a), a = (d_s - d_min) / (d_max - d_min), d_s = distance to the
-//         top from the ground along mu_s, d_min = R_t - R_g, d_max = H, A the same a at
-//         mu_s_min: Bruneton's mapping, denser near the horizon and clamped at mu_s_min (the
-//         table stops there: the sky is dark below);
+//   u_mu_s = theta_s / acos(mu_s_min): uniform in the sun's zenith angle, clamped at mu_s_min (the
+//         table stops there: the sky is dark below); not Bruneton's (see the function);
 //   u_nu = acos(nu) / pi: uniform in the angle to the sun (Bruneton's is linear in nu, which is
 //         25 times coarser than this at 10 deg from the sun; the single Mie scattering is not
 //         tabulated with its phase anyway, see scattering_table_4d.h).
@@ -79,22 +77,17 @@ inline double view_cosine_from_unit(double x, double r, bool meets_ground, const
   return d <= 0.0 ? 1.0 : std::clamp((H * H - rho * rho - d * d) / (2.0 * r * d), -1.0, 1.0);
 }
 
-// u_mu_s (Bruneton 2017, GetTextureCoordFromUnitRange aside).
+// u_mu_s = theta_s / theta_s,max, uniform in the sun's zenith angle up to the table's last sun
+// (acos of mu_s_min). Why not Bruneton's max(1 - a / A, 0) / (1 + a): it gives the sun zenith
+// angles 0-40 deg less than one of 32 intervals (it crowds the nodes toward the horizon), and the
+// forward peak P_M(nu) at the pixel's nu then multiplies a single-Mie part interpolated from suns
+// 40 deg apart: the zenith sky at 2-4 km with the sun at 30 deg came out 2.5-4.5 times too dark.
 template <class F>
-F unit_from_sun_cosine(F mu_s, F mu_s_min, F ground, F top, F horizon_top) {
-  auto to_top = [&](F m) { return -ground * m + std::sqrt(std::max(F(0), ground * ground * (m * m - F(1)) + top * top)); };
-  const F d_min = top - ground, d_max = horizon_top;
-  const F a = (to_top(mu_s) - d_min) / (d_max - d_min);
-  const F A = (to_top(mu_s_min) - d_min) / (d_max - d_min);
-  return std::clamp(std::max(F(1) - a / A, F(0)) / (F(1) + a), F(0), F(1));
+F unit_from_sun_cosine(F mu_s, F mu_s_min, F, F, F) {
+  return std::clamp(std::acos(std::clamp(mu_s, F(-1), F(1))) / std::acos(mu_s_min), F(0), F(1));
 }
-inline double sun_cosine_from_unit(double u, double mu_s_min, const BrunetonRadii& b) {
-  const double H = b.horizon_top_m(), d_min = b.top_m - b.ground_m, d_max = H;
-  const double D = -b.ground_m * mu_s_min + std::sqrt(b.ground_m * b.ground_m * (mu_s_min * mu_s_min - 1.0) + b.top_m * b.top_m);
-  const double A = (D - d_min) / (d_max - d_min);
-  const double a = (A - u * A) / (1.0 + u * A);
-  const double d = d_min + std::min(a, A) * (d_max - d_min);
-  return d == 0.0 ? 1.0 : std::clamp((H * H - d * d) / (2.0 * b.ground_m * d), -1.0, 1.0);
+inline double sun_cosine_from_unit(double u, double mu_s_min, const BrunetonRadii&) {
+  return std::cos(u * std::acos(mu_s_min));
 }
 
 }  // namespace skyrender

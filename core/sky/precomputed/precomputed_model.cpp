@@ -242,36 +242,24 @@ void PrecomputedModel::build_frame_tables() {
       }
     }
   }
-  // Segment table.
+  // Transmittance table.
   f.sizes = settings_.frame;
-  const int half = f.sizes.rows_per_half, rows = 2 * half, cols = f.sizes.columns, nd = f.sizes.distances;
+  const int half = f.sizes.rows_per_half, rows = 2 * half, nd = f.sizes.distances;
   f.row_length_m.assign(rows, 0.0);
-  f.segment.assign(9 * static_cast<std::size_t>(rows) * cols * nd, 0.0f);
+  f.depth.assign(3 * static_cast<std::size_t>(rows) * nd, 0.0f);
   const double Rg = b.ground_m, q = Rg / r_m_, mu_h = -std::sqrt(std::max(0.0, 1.0 - q * q));
-  std::vector<double> row_mu(rows);
-  for (int row = 0; row < rows; ++row) {
+  tbb::parallel_for(0, rows, [&](int row) {
     const bool ground = row < half;
     double mu = view_cosine_from_unit(static_cast<double>(ground ? row : row - half) / (half - 1), r_m_, ground, b);
     mu = std::clamp(ground ? std::min(mu, mu_h - 1e-7) : std::max(mu, mu_h + 1e-7), -1.0, 1.0);
-    row_mu[row] = mu;
-    f.row_length_m[row] = std::max(0.0, atm_.distance_to_boundary_m(r_m_, mu));
-  }
-  tbb::parallel_for(0, rows, [&](int row) {
-    const bool ground = row < half;
-    const double mu = row_mu[row], D = f.row_length_m[row];
-    const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s_ * mu_s_)));
-    for (int j = 0; j < nd; ++j) {
-      const double x = static_cast<double>(j) / (nd - 1), d = D * x * x;
-      float t[3] = {1.0f, 1.0f, 1.0f};
-      if (d > 0.0) transmittance_of(mu, d, ground, t);
-      for (int col = 0; col < cols; ++col) {
-        const double nu = std::clamp(mu * mu_s_ + sines * std::cos(kPi * col / (cols - 1)), -1.0, 1.0);
-        float p[6] = {0, 0, 0, 0, 0, 0};
-        if (d > 0.0) inscatter_along(mu, nu, d, ground, t, p);
-        float* out = f.segment.data() + 9 * ((static_cast<std::size_t>(row) * cols + col) * nd + j);
-        out[0] = t[0], out[1] = t[1], out[2] = t[2];
-        for (int k = 0; k < 6; ++k) out[3 + k] = p[k];
-      }
+    const double D = std::max(0.0, atm_.distance_to_boundary_m(r_m_, mu));
+    f.row_length_m[row] = D;
+    for (int j = 1; j < nd; ++j) {
+      const double x = static_cast<double>(j) / (nd - 1);
+      float t[3];
+      transmittance_of(mu, D * x * x, ground, t);
+      float* out = f.depth.data() + 3 * (static_cast<std::size_t>(row) * nd + j);
+      for (int k = 0; k < 3; ++k) out[k] = -std::log(std::max(t[k], 1e-30f));
     }
   });
 }
@@ -306,38 +294,67 @@ void PrecomputedModel::read_sky(double mu, double nu, float out[3]) const {
   for (int k = 0; k < 3; ++k) out[k] = std::max(0.0f, acc[k] + phase * acc[k + 3] + (meets ? acc[k + 6] : 0.0f));
 }
 
-// Trilinear in the segment table: rows of the ray's half, columns by azimuth, and per row the
-// distance coordinate x = sqrt(min(d / D_row, 1)) (n - 1).
+// The segment of length d as the pixel reads it:
+//   T from the transmittance table, bilinear in (row of the ray's half, distance: per row linear in
+//     d between its nodes) on the optical depth;
+//   S(x) from the sky slice (rest and M parts, no ground), S(y) from the 4D table at y;
+//   S(x, y) = max(S(x) - T S(y), 0) with P_M at the pixel's nu.
 void PrecomputedModel::read_segment(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const {
   for (int k = 0; k < 3; ++k) transmittance[k] = 1.0f, inscatter[k] = 0.0f;
   if (!(length_m > 0.0)) return;
   const FrameTables& f = frame_;
-  const bool meets = ray_meets_ground(r_m_, mu, atm_.ground_radius_m());
-  float u_mu, u_phi, wm, wp;
+  const double r = r_m_, Rg = atm_.ground_radius_m();
+  const bool meets = ray_meets_ground(r, mu, Rg);
+  const double d = std::min(length_m, atm_.distance_to_boundary_m(r, mu));
+  if (!(d > 0.0)) return;
+  float u_mu, u_phi;
   view_units(mu, nu, meets, u_mu, u_phi);
-  const int half = f.sizes.rows_per_half, cols = f.sizes.columns, nd = f.sizes.distances;
-  int im, ip;
+  // T.
+  const int half = f.sizes.rows_per_half, nd = f.sizes.distances;
+  int im;
+  float wm;
   axis_cell(u_mu, half, im, wm);
   if (!meets) im += half;
-  axis_cell(u_phi, cols, ip, wp);
-  float acc[9] = {};
+  float depth[3] = {0.0f, 0.0f, 0.0f};
   for (int dm = 0; dm < 2; ++dm) {
     const double D = f.row_length_m[im + dm];
-    const float x = D > 0.0 ? static_cast<float>(std::sqrt(std::min(length_m / D, 1.0))) : 0.0f;
+    const double dc = std::min(d, D);
+    const float x = D > 0.0 ? static_cast<float>(std::sqrt(dc / D)) : 0.0f;
     int j;
     float wj;
     axis_cell(x, nd, j, wj);
-    for (int dp = 0; dp < 2; ++dp) {
-      const float w = (dm ? wm : 1.0f - wm) * (dp ? wp : 1.0f - wp);
-      const float* v = f.segment.data() + 9 * ((static_cast<std::size_t>(im + dm) * cols + ip + dp) * nd + j);
-      for (int k = 0; k < 9; ++k) acc[k] += w * (v[k] * (1.0f - wj) + v[k + 9] * wj);
-    }
+    // Linear in d between the two nodes (the optical depth is nearly linear in d there; linear in
+    // x = sqrt(d / D) it was 2.2 times too large at d = d_1 / 5).
+    const double xj = static_cast<double>(j) / (nd - 1), xj1 = static_cast<double>(j + 1) / (nd - 1);
+    const double dj = D * xj * xj, dj1 = D * xj1 * xj1;
+    wj = dj1 > dj ? static_cast<float>(std::clamp((dc - dj) / (dj1 - dj), 0.0, 1.0)) : 0.0f;
+    const float w = dm ? wm : 1.0f - wm;
+    const float* v = f.depth.data() + 3 * (static_cast<std::size_t>(im + dm) * nd + j);
+    for (int k = 0; k < 3; ++k) depth[k] += w * (v[k] * (1.0f - wj) + v[k + 3] * wj);
   }
+  for (int k = 0; k < 3; ++k) transmittance[k] = std::exp(-depth[k]);
+  // S(x) from the slice.
+  int is, ip;
+  float ws, wp;
+  axis_cell(u_mu, f.sky_mu / 2, is, ws);
+  if (!meets) is += f.sky_mu / 2;
+  axis_cell(u_phi, f.sky_phi, ip, wp);
+  float sx[6] = {};
+  for (int c = 0; c < 4; ++c) {
+    const int dm = c >> 1, dp = c & 1;
+    const float w = (dm ? ws : 1.0f - ws) * (dp ? wp : 1.0f - wp);
+    const float* v = f.sky.data() + 9 * (static_cast<std::size_t>(is + dm) * f.sky_phi + ip + dp);
+    for (int k = 0; k < 6; ++k) sx[k] += w * v[k];
+  }
+  // S(y) from the 4D table.
+  const double r_y = std::clamp(std::sqrt(std::max(0.0, d * d + 2.0 * r * mu * d + r * r)), Rg, atm_.top_radius_m());
+  const double mu_y = std::clamp((r * mu + d) / r_y, -1.0, 1.0);
+  const double mu_s_y = std::clamp((r * mu_s_ + d * nu) / r_y, -1.0, 1.0);
+  float sy[6];
+  air(r_y, mu_y, mu_s_y, nu, meets, sy);
   const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
-  for (int k = 0; k < 3; ++k) {
-    transmittance[k] = std::clamp(acc[k], 0.0f, 1.0f);
-    inscatter[k] = std::max(0.0f, acc[3 + k] + phase * acc[6 + k]);
-  }
+  for (int k = 0; k < 3; ++k)
+    inscatter[k] = std::max(0.0f, sx[k] - transmittance[k] * sy[k] + phase * (sx[k + 3] - transmittance[k] * sy[k + 3]));
 }
 
 static glm::dvec3 unit(const glm::dvec3& v) {

@@ -67,6 +67,7 @@ ReferenceSolver* PrecomputedAccuracy::solver_ = nullptr;
 TEST_F(PrecomputedAccuracy, SkyAgainstTheReference) {
   const double Rg = solver_->atmosphere().ground_radius_m();
   Stats all;
+  int printed = 0;
   for (double alt : {0.0, 500.0, 3000.0, 10000.0, 30000.0, 60000.0}) {
     for (double sun : {0.0, 30.0, 60.0, 80.0, 88.0, 93.0, 96.0}) {
       model_->prepare({alt, sun * kDegToRad});
@@ -83,6 +84,8 @@ TEST_F(PrecomputedAccuracy, SkyAgainstTheReference) {
           const double e = relative_error(luminance(p), ref, 1e-3 * zenith);
           c.add(e);
           all.add(e);
+          if (e > 0.3 && ++printed <= 30)
+            std::printf("  worst sky: alt %.0f sun %.0f th %.1f ph %.0f: %.4g vs %.4g\n", alt, sun, th, ph, luminance(p), ref);
         }
       }
       std::printf("sky alt %6.0f m sun %4.1f deg: median %.4f p90 %.4f max %.4f (prepare %.2f ms)\n", alt, sun, c.q(0.5), c.q(0.9),
