@@ -14,8 +14,8 @@
 //                                    1 on the horizon ray;
 //     both linear in the distance to the ray's end, which puts half the nodes within a few degrees
 //     of the horizon, where the radiance changes fastest;
-//   u_mu_s = theta_s / acos(mu_s_min): uniform in the sun's zenith angle, clamped at mu_s_min (the
-//         table stops there: the sky is dark below); not Bruneton's (see the function);
+//   u_mu_s: piecewise linear in the sun's zenith angle, denser around sunset, clamped at mu_s_min
+//         (the table stops there: the sky is dark below); not Bruneton's (see the function);
 //   u_nu = acos(nu) / pi: uniform in the angle to the sun (Bruneton's is linear in nu, which is
 //         25 times coarser than this at 10 deg from the sun; the single Mie scattering is not
 //         tabulated with its phase anyway, see scattering_table_4d.h).
@@ -77,17 +77,28 @@ inline double view_cosine_from_unit(double x, double r, bool meets_ground, const
   return d <= 0.0 ? 1.0 : std::clamp((H * H - rho * rho - d * d) / (2.0 * r * d), -1.0, 1.0);
 }
 
-// u_mu_s = theta_s / theta_s,max, uniform in the sun's zenith angle up to the table's last sun
-// (acos of mu_s_min). Why not Bruneton's max(1 - a / A, 0) / (1 + a): it gives the sun zenith
-// angles 0-40 deg less than one of 32 intervals (it crowds the nodes toward the horizon), and the
-// forward peak P_M(nu) at the pixel's nu then multiplies a single-Mie part interpolated from suns
-// 40 deg apart: the zenith sky at 2-4 km with the sun at 30 deg came out 2.5-4.5 times too dark.
+// u_mu_s: piecewise linear in the sun's zenith angle theta_s, 40 % of the axis for 0-70 deg and 60 %
+// for 70 deg to the table's last sun (acos mu_s_min): with 32 nodes, 5.6 deg apart in the day and
+// 1.7 deg around sunset, where the sky changes fastest with the sun. Why not Bruneton's
+// max(1 - a / A, 0) / (1 + a): it gives the sun zenith angles 0-40 deg less than one of 32
+// intervals, and the forward peak P_M(nu) at the pixel's nu then multiplies a single-Mie part
+// interpolated from suns 40 deg apart (the zenith sky at 2-4 km with the sun at 30 deg came out
+// 2.5-4.5 times too dark). Why not uniform in angle (3.3 deg apart): the twilight sky (sun 93 deg)
+// was then 35-40 % off.
+inline constexpr double kSunKnee_rad = 70.0 * 3.14159265358979323846 / 180.0;
+inline constexpr double kSunKneeUnit = 0.4;
 template <class F>
 F unit_from_sun_cosine(F mu_s, F mu_s_min, F, F, F) {
-  return std::clamp(std::acos(std::clamp(mu_s, F(-1), F(1))) / std::acos(mu_s_min), F(0), F(1));
+  const F theta = std::acos(std::clamp(mu_s, F(-1), F(1))), theta_max = std::acos(mu_s_min);
+  const F knee = F(kSunKnee_rad), k = F(kSunKneeUnit);
+  const F u = theta < knee ? k * theta / knee : k + (F(1) - k) * (theta - knee) / (theta_max - knee);
+  return std::clamp(u, F(0), F(1));
 }
 inline double sun_cosine_from_unit(double u, double mu_s_min, const BrunetonRadii&) {
-  return std::cos(u * std::acos(mu_s_min));
+  const double theta_max = std::acos(mu_s_min);
+  const double theta = u < kSunKneeUnit ? u / kSunKneeUnit * kSunKnee_rad
+                                        : kSunKnee_rad + (u - kSunKneeUnit) / (1.0 - kSunKneeUnit) * (theta_max - kSunKnee_rad);
+  return std::cos(theta);
 }
 
 }  // namespace skyrender

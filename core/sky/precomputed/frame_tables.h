@@ -7,8 +7,8 @@
 //     bilinearly in (u_mu, u_phi) gives what the 4D read gives, to float rounding;
 //   * the transmittance table: T(x, y) over the view's mu and the distance d along it (it does
 //     not depend on the azimuth), as optical depths -ln T per channel, from the optical columns
-//     (precomputed_model.cpp, transmittance_of); rows are nodes of Bruneton's u_mu for the frame's
-//     r (two halves: rays to the ground and to the top), distances d_j = D_row (j / (n - 1))^2 with
+//     (precomputed_model.cpp, transmittance_of); rows in two halves (rays to the ground and to the
+//     top), quadratic in mu away from the geometric horizon (transmittance_row_cosine), distances d_j = D_row (j / (n - 1))^2 with
 //     D_row the row's distance to the ground or the top, denser near the observer where terrain is.
 //     Why not a 3D table of the whole segment (mu, phi, d) as Hillaire 2020's aerial-perspective
 //     volume: 32 x 2 rows, 16 azimuths and 32 distances took 10-20 ms per frame (two 4D reads per
@@ -34,6 +34,7 @@ struct FrameTables {
   FrameTableSizes sizes;
   std::vector<float> depth;
   std::vector<double> row_length_m;
+  double horizon_cosine = 0.0;  // mu_h of the frame's observer
 };
 
 }  // namespace skyrender

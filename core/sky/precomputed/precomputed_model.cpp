@@ -214,6 +214,19 @@ void PrecomputedModel::sky_of(double mu, double nu, float out[3]) const {
   for (int k = 0; k < 3; ++k) out[k] = std::max(0.0f, a[k] + phase * a[k + 3] + g[k]);
 }
 
+// Rows of the transmittance table, quadratic in mu away from the horizon mu_h in each half:
+//   sky half    mu = mu_h + (1 - mu_h) x^2,      ground half  mu = mu_h - (1 + mu_h) x^2,
+// x = 0 at the horizon. Why not Bruneton's u_mu: linear in the distance to the ray's end, its first
+// ground interval spans the nadir to 106 deg at 500 m, and T to the ground at 120 deg came out
+// 0.897 instead of 0.849.
+static double transmittance_row_cosine(double x, bool ground, double mu_h) {
+  return ground ? mu_h - (1.0 + mu_h) * x * x : mu_h + (1.0 - mu_h) * x * x;
+}
+static double transmittance_row_unit(double mu, bool ground, double mu_h) {
+  const double y = ground ? (mu_h - mu) / std::max(1e-12, 1.0 + mu_h) : (mu - mu_h) / std::max(1e-12, 1.0 - mu_h);
+  return std::sqrt(std::clamp(y, 0.0, 1.0));
+}
+
 // The frame tables (frame_tables.h).
 void PrecomputedModel::build_frame_tables() {
   const PrecomputedSizes& s = tables_->sizes;
@@ -248,9 +261,10 @@ void PrecomputedModel::build_frame_tables() {
   f.row_length_m.assign(rows, 0.0);
   f.depth.assign(3 * static_cast<std::size_t>(rows) * nd, 0.0f);
   const double Rg = b.ground_m, q = Rg / r_m_, mu_h = -std::sqrt(std::max(0.0, 1.0 - q * q));
+  f.horizon_cosine = mu_h;
   tbb::parallel_for(0, rows, [&](int row) {
     const bool ground = row < half;
-    double mu = view_cosine_from_unit(static_cast<double>(ground ? row : row - half) / (half - 1), r_m_, ground, b);
+    double mu = transmittance_row_cosine(static_cast<double>(ground ? row : row - half) / (half - 1), ground, mu_h);
     mu = std::clamp(ground ? std::min(mu, mu_h - 1e-7) : std::max(mu, mu_h + 1e-7), -1.0, 1.0);
     const double D = std::max(0.0, atm_.distance_to_boundary_m(r_m_, mu));
     f.row_length_m[row] = D;
@@ -313,7 +327,7 @@ void PrecomputedModel::read_segment(double mu, double nu, double length_m, float
   const int half = f.sizes.rows_per_half, nd = f.sizes.distances;
   int im;
   float wm;
-  axis_cell(u_mu, half, im, wm);
+  axis_cell(static_cast<float>(transmittance_row_unit(mu, meets, f.horizon_cosine)), half, im, wm);
   if (!meets) im += half;
   float depth[3] = {0.0f, 0.0f, 0.0f};
   for (int dm = 0; dm < 2; ++dm) {

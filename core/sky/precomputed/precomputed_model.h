@@ -26,7 +26,7 @@
 namespace skyrender {
 
 // Version of what the tables hold and how they are read (part of the cache key and identity).
-inline constexpr int kPrecomputedTablesVersion = 2;  // 2: sun axis uniform in angle
+inline constexpr int kPrecomputedTablesVersion = 3;  // 3: sun axis piecewise linear in angle
 
 struct PrecomputedModelSettings {
   std::filesystem::path cache_dir;  // tables (the reference's and these); empty = no disk cache
