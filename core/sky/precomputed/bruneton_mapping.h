@@ -87,12 +87,13 @@ inline double view_cosine_from_unit(double x, double r, bool meets_ground, const
 // was then 35-40 % off.
 inline constexpr double kSunKnee_rad = 70.0 * 3.14159265358979323846 / 180.0;
 inline constexpr double kSunKneeUnit = 0.4;
-template <class F>
-F unit_from_sun_cosine(F mu_s, F mu_s_min, F, F, F) {
-  const F theta = std::acos(std::clamp(mu_s, F(-1), F(1))), theta_max = std::acos(mu_s_min);
-  const F knee = F(kSunKnee_rad), k = F(kSunKneeUnit);
-  const F u = theta < knee ? k * theta / knee : k + (F(1) - k) * (theta - knee) / (theta_max - knee);
-  return std::clamp(u, F(0), F(1));
+inline double unit_from_sun_angle(double theta, double theta_max) {
+  const double u = theta < kSunKnee_rad ? kSunKneeUnit * theta / kSunKnee_rad
+                                        : kSunKneeUnit + (1.0 - kSunKneeUnit) * (theta - kSunKnee_rad) / (theta_max - kSunKnee_rad);
+  return std::clamp(u, 0.0, 1.0);
+}
+inline double unit_from_sun_cosine(double mu_s, double mu_s_min) {
+  return unit_from_sun_angle(std::acos(std::clamp(mu_s, -1.0, 1.0)), std::acos(mu_s_min));
 }
 inline double sun_cosine_from_unit(double u, double mu_s_min, const BrunetonRadii&) {
   const double theta_max = std::acos(mu_s_min);

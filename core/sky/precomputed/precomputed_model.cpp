@@ -10,6 +10,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/common/fast_angles.h"
 #include "core/common/fnv1a.h"
 #include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
@@ -237,7 +238,7 @@ void PrecomputedModel::build_frame_tables() {
   int ir, is;
   float wr, ws;
   axis_cell(static_cast<float>(unit_from_radius(r_m_, b.ground_m, H)), s.r, ir, wr);
-  axis_cell(static_cast<float>(unit_from_sun_cosine(mu_s_, s.min_sun_cosine, b.ground_m, b.top_m, H)), s.mu_s, is, ws);
+  axis_cell(static_cast<float>(unit_from_sun_cosine(mu_s_, s.min_sun_cosine)), s.mu_s, is, ws);
   f.sky_mu = s.mu, f.sky_phi = s.phi;
   f.sky.assign(9 * static_cast<std::size_t>(s.mu) * s.phi, 0.0f);
   for (int c = 0; c < 4; ++c) {
@@ -283,7 +284,7 @@ void PrecomputedModel::view_units(double mu, double nu, bool meets_ground, float
   u_mu = static_cast<float>(unit_from_view_cosine(r_m_, mu, meets_ground, b.ground_m, b.top_m, b.horizon_top_m()));
   const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s_ * mu_s_)));
   const double cos_phi = sines > 1e-12 ? std::clamp((nu - mu * mu_s_) / sines, -1.0, 1.0) : 1.0;
-  u_phi = static_cast<float>(std::acos(cos_phi) * (1.0 / kPi));
+  u_phi = static_cast<float>(fast_acos(cos_phi) * (1.0 / kPi));
 }
 
 // L = rest + P_M(nu) M [+ ground], bilinear in the slice's (u_mu, u_phi).
@@ -365,7 +366,7 @@ void PrecomputedModel::read_segment(double mu, double nu, double length_m, float
   const double mu_y = std::clamp((r * mu + d) / r_y, -1.0, 1.0);
   const double mu_s_y = std::clamp((r * mu_s_ + d * nu) / r_y, -1.0, 1.0);
   float sy[6];
-  air(r_y, mu_y, mu_s_y, nu, meets, sy);
+  air_->read<fast_acos>(r_y, mu_y, mu_s_y, nu, meets, sy);
   const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
   for (int k = 0; k < 3; ++k)
     inscatter[k] = std::max(0.0f, sx[k] - transmittance[k] * sy[k] + phase * (sx[k + 3] - transmittance[k] * sy[k + 3]));

@@ -36,15 +36,21 @@ inline void axis_cell(float u, int n, int& i0, float& w) {
 }
 
 // C floats per node (3: Rgb; 6: two Rgb values read together).
+inline double exact_acos(double x) { return std::acos(x); }
+
 template <int C>
 class TableReader {
  public:
   TableReader(const std::vector<float>& values, TableAxes axes, const BrunetonRadii& radii, double min_sun_cosine)
-      : v_(values.data()), a_(axes), Rg_(radii.ground_m), Rt_(radii.top_m), H_(radii.horizon_top_m()), mu_s_min_(min_sun_cosine) {}
+      : v_(values.data()), a_(axes), Rg_(radii.ground_m), Rt_(radii.top_m), H_(radii.horizon_top_m()), mu_s_min_(min_sun_cosine),
+        theta_s_max_(std::acos(min_sun_cosine)) {}
 
   // The interpolated values at the ray (r, mu, mu_s, nu), read in the half of `meets_ground`.
   // The coordinates in double (r^2 - R_g^2 loses 2.4e6 m^2 in float at the ground, i.e. kilometres
   // of horizon distance), the values and weights in float.
+  // Acos: std::acos where the tables are built, fast_acos (2e-8 rad, core/common/fast_angles.h)
+  // per pixel.
+  template <double (*Acos)(double) = exact_acos>
   void read(double r, double mu, double mu_s, double nu, bool meets_ground, float out[C]) const {
     int ir, is, inu, imu;
     float wr, ws, wnu, wmu;
@@ -52,8 +58,8 @@ class TableReader {
     const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s * mu_s)));
     const double cos_phi = sines > 1e-12 ? std::clamp((nu - mu * mu_s) / sines, -1.0, 1.0) : 1.0;
     axis_cell(static_cast<float>(unit_from_radius(r, Rg_, H_)), a_.r, ir, wr);
-    axis_cell(static_cast<float>(unit_from_sun_cosine(mu_s, mu_s_min_, Rg_, Rt_, H_)), a_.mu_s, is, ws);
-    axis_cell(static_cast<float>(std::acos(cos_phi) * (1.0 / kPi)), a_.phi, inu, wnu);
+    axis_cell(static_cast<float>(unit_from_sun_angle(Acos(std::clamp(mu_s, -1.0, 1.0)), theta_s_max_)), a_.mu_s, is, ws);
+    axis_cell(static_cast<float>(Acos(cos_phi) * (1.0 / kPi)), a_.phi, inu, wnu);
     const int half = a_.mu / 2;
     axis_cell(static_cast<float>(unit_from_view_cosine(r, mu, meets_ground, Rg_, Rt_, H_)), half, imu, wmu);
     if (!meets_ground) imu += half;
@@ -72,7 +78,7 @@ class TableReader {
  private:
   const float* v_;
   TableAxes a_;
-  double Rg_, Rt_, H_, mu_s_min_;
+  double Rg_, Rt_, H_, mu_s_min_, theta_s_max_;
 };
 
 }  // namespace skyrender
