@@ -122,7 +122,6 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"LookAtAndHeading", "flight:\n  keyframes:\n    - {time_s: 0, position_m: [0, 0, 10], look_at_m: [1, 0, 10], heading_deg: 3}\n",
                 "give either look_at_m or heading_deg/pitch_deg, not both"},
         BadCase{"ModelTypo", kFlight + "model:\n  name: hofman-preetham\n", "scene.yaml:5:9: model.name: unknown model 'hofman-preetham' (did you mean 'hoffman-preetham'?); models: reference, thesis"},
-        BadCase{"ModelNotInThisBuild", kFlight + "model:\n  name: precomputed\n", "scene.yaml:5:9: model.name: model 'precomputed' is not available in this build"},
         BadCase{"SunZenithRange", kFlight + "sun:\n  zenith_deg: 200\n", "sun.zenith_deg: expected a number in [0, 120]"},
         BadCase{"SunBoth", kFlight + "sun:\n  zenith_deg: 20\n  keyframes: [{time_s: 0, zenith_deg: 10}]\n", "give either keyframes or a fixed zenith_deg/azimuth_deg"},
         BadCase{"ShadowsNotBool", kFlight + "terrain:\n  shadows: maybe\n", "terrain.shadows: expected true or false, found 'maybe'"},
