@@ -53,9 +53,10 @@ TEST_P(GoldenFrame, MatchesTheGolden) {
   const GoldenCase& c = GetParam();
 #ifdef SKYRENDER_SANITIZED
   // Each golden scene's atmosphere needs the reference's full-resolution tables: ~2 minutes each
-  // under the sanitizers. The Release suite checks these goldens; the reference model's code runs
-  // under the sanitizers in sky_reference_tests (coarse tables) and in the renders of other tests.
-  if (c.model == "reference") GTEST_SKIP() << "reference goldens: checked by the Release suite";
+  // under the sanitizers (and `precomputed` its own, 2.1 M solver rays). The Release suite checks
+  // these goldens; the models' code runs under the sanitizers in sky_reference_tests and
+  // sky_precomputed_tests (coarse tables) and in the renders of other tests.
+  if (c.model == "reference" || c.model == "precomputed") GTEST_SKIP() << c.model << " goldens: checked by the Release suite";
 #endif
   const fs::path scene = source_tests_dir("golden") / "scenes" / (c.scene + ".yaml");
   const fs::path golden = source_tests_dir("golden") / "frames" / c.scene / c.model;
