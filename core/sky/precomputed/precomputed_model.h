@@ -4,14 +4,16 @@
 // (precomputed_tables.h, Bruneton 2017's parametrisation) and read per pixel:
 //   sky radiance  L(x, v)   = rest(x, v) + P_M(nu) M(x, v) [+ ground(x, v) below the horizon]
 //   aerial perspective of the segment x -> y = x + d v:
-//     T(x, y) = exp(-(tau(x) - tau(y)))          (rays to the top; the reversed ray's for the ground)
-//     S(x, y) = S(x) - T(x, y) S(y),   S = rest + P_M(nu) M   (Bruneton's difference)
-//   with Bruneton & Neyret 2008's treatment of near-horizontal segments (the difference of two
-//   nearly equal values there is replaced by the blend of the rays mu_h -+ eps).
-// prepare() derives the frame's small tables from them (frame_tables.h: a 2D sky slice and a 3D
-// segment table, well under 2 ms); the 4D tables are built once, at the first prepare() (from the
-// reference solver of the atmosphere, itself loaded from or stored into the disk cache), or read
-// from the disk cache.
+//     T(x, y) from the additive optical columns, N(x, y) = N_top(x) - N_top(y) (rays to the top;
+//       the reversed rays' for the ground), exp(-tau) collapsed to Rgb as the reference does
+//     S(x, y) = S(x) - T(x, y) S(y),   S = rest + P_M(nu) M   (Bruneton's difference, both ends
+//       read in the half of x's ray: to the ground or to the top)
+//   Bruneton & Neyret 2008's blend of the rays mu_h -+ eps for near-horizontal segments is only in
+//   the direct 4D path (segment_direct, horizon_band, off by default; docs/precomputed-model.md).
+// prepare() derives the frame's small tables from them (frame_tables.h: a 2D sky slice and a 2D
+// transmittance table over (mu, d), 1-2 ms); the 4D tables are built once, at the first prepare()
+// (from the reference solver of the atmosphere, itself loaded from or stored into the disk cache),
+// or read from the disk cache.
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -33,7 +35,8 @@ struct PrecomputedModelSettings {
   PrecomputedSizes sizes{};
   double reference_resolution_scale = 1.0;  // of the reference solver's own tables (coarser in tests)
   // Half-width (in mu) of the band around the geometric horizon where a segment is the blend of
-  // the rays mu_h - eps and mu_h + eps (Bruneton & Neyret 2008; docs/precomputed-model.md).
+  // the rays mu_h - eps and mu_h + eps (Bruneton & Neyret 2008; docs/precomputed-model.md); read by
+  // segment_direct only, not by the per-pixel path.
   double horizon_band = 0.0;
   FrameTableSizes frame{};
 };
