@@ -51,33 +51,12 @@ import os
 import subprocess
 import sys
 
+from plot_style import MODEL_STYLE, OTHER_STYLE, ensure_packages
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(HERE)
 MODELS = ["reference", "thesis", "preetham", "hoffman-preetham", "nielsen", "hosek-wilkie", "cie-clear", "cie-overcast"]
 SUN_BINS_DEG = [(10, 20), (20, 40), (40, 70), (70, 110), (110, 180)]
-MODEL_STYLE = {
-    "reference": ("#000000", "*"),
-    "thesis": ("#d62728", "o"),
-    "hoffman-preetham": ("#1f77b4", "s"),
-    "nielsen": ("#2ca02c", "^"),
-    "preetham": ("#9467bd", "D"),
-    "hosek-wilkie": ("#ff7f0e", "v"),
-    "cie-clear": ("#17becf", "P"),
-    "cie-overcast": ("#8c564b", "X"),
-}
-
-
-def ensure_packages():
-    """Imports matplotlib and numpy, installing scripts/requirements.txt with pip when missing."""
-    try:
-        importlib.import_module("matplotlib")
-        importlib.import_module("numpy")
-    except ImportError:
-        req = os.path.join(HERE, "requirements.txt")
-        print(f"validate_measured: installing {req} with pip", file=sys.stderr)
-        subprocess.check_call([sys.executable, "-m", "pip", "install", "-q", "-r", req])
-        importlib.invalidate_caches()
-
 
 def fail(message):
     sys.exit(f"validate_measured: {message}")
@@ -307,7 +286,7 @@ def plot_scan(scan, atmosphere, model_rows, exclude_deg, path, dpi):
         idx.sort(key=lambda i: scan["samples"][i]["view_azimuth_deg"] % 360)
         az = [scan["samples"][i]["view_azimuth_deg"] % 360 for i in idx]
         for model, rows in model_rows.items():
-            colour, marker = MODEL_STYLE.get(model, ("#7f7f7f", "."))
+            colour, marker = MODEL_STYLE.get(model, OTHER_STYLE)
             truth = model == "reference"  # drawn above the others
             ax.plot(az, [rows[i][3] for i in idx], color=colour, marker=marker, ms=6 if truth else 4, lw=1.6 if truth else 1,
                     zorder=4 if truth else 2, label=model)
@@ -424,7 +403,7 @@ def main():
     if not paths:
         fail("no measured sky files")
 
-    ensure_packages()
+    ensure_packages("validate_measured")
     import matplotlib
     matplotlib.use("Agg")
 
