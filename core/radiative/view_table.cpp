@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include "core/common/math_constants.h"
+#include "core/spectral/gamut.h"
 #include "core/spectral/spectral_data.h"
 
 namespace skyrender {
@@ -79,7 +80,9 @@ ViewTable::ViewTable(const ReferenceSolver& solver, double altitude_m, double su
     std::vector<double> stops(n_.distances);
     for (int di = 0; di < n_.distances; ++di) stops[di] = D * std::pow(static_cast<double>(di) / (n_.distances - 1), 2);
     const RayAnswer full = solver.integrate(r_m_, mu, mu_s_, nu, 1e30, true, &obs, &stops);
-    nodes_[idx].radiance = spectrum_to_rgb(full.inscatter.to_spectrum());
+    // Twilight spectra can lie outside the Rec.709 triangle (deep red toward the set sun: a
+    // negative blue); desaturated into it at constant luminance (core/spectral/gamut.h), as the thesis sky is.
+    nodes_[idx].radiance = desaturate_into_gamut(spectrum_to_rgb(full.inscatter.to_spectrum()));
     nodes_[idx].length_m = static_cast<float>(D);
     std::size_t k = 0;
     for (int di = 0; di < n_.distances; ++di) {
@@ -98,7 +101,7 @@ ViewTable::ViewTable(const ReferenceSolver& solver, double altitude_m, double su
       }
       const Rgb t = rgb_transmittance(exp(tau * -1.0));
       const std::size_t o = idx * n_.distances + di;
-      inscatter_[o] = spectrum_to_rgb(s);
+      inscatter_[o] = desaturate_into_gamut(spectrum_to_rgb(s));
       depth_[o] = {-std::log(std::max(t.r, 1e-30f)), -std::log(std::max(t.g, 1e-30f)), -std::log(std::max(t.b, 1e-30f))};
     }
   });

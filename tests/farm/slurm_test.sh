@@ -2,7 +2,7 @@
 # The Slurm job-array script (scripts/slurm/flight.sbatch) on a real one-node cluster started on
 # localhost: munged, slurmctld and slurmd run in a temporary folder with their own config, ports and
 # key (no systemd, nothing of the machine's /etc/slurm or /etc/munge is used or changed).
-#   1. a 24-frame flight (320x180, thesis) submitted as an array of 4 tasks gives exactly the bytes
+#   1. a 24-frame flight (1280x720, thesis) submitted as an array of 4 tasks gives exactly the bytes
 #      of one `skyrender render` of the same flight;
 #   2. in a second array, a task cancelled (scancel) while it renders leaves only complete frames,
 #      and submitted again alone (the job script always passes --resume) renders only its missing
@@ -147,10 +147,11 @@ done
 [ "$state" = idle ] || skip "the one-node cluster did not become idle in 30 s (node state '$state'): $(tail -n 2 "$tmp"/slurm*.log | tr '\n' ' ')"
 say "cluster up in $(($(date +%s) - start_s)) s: node $node, $cpus CPUs, slurmctld port $ctld_port"
 
-# --- The flight: 24 frames (fps 8, t = 0 .. 23/8 s exactly), 320x180, thesis, climbing over a
+# --- The flight: 24 frames (fps 8, t = 0 .. 23/8 s exactly), 1280x720 (so that a task renders for
+# about a second and the signals of part 2 land while it renders), thesis, climbing over a
 # small fBm terrain (257 samples: the BVH is cheap, each task builds its own).
 cat >"$tmp/flight.yaml" <<EOF
-output: {width: 320, height: 180, formats: [exr, png]}
+output: {width: 1280, height: 720, formats: [exr, png]}
 camera: {vertical_fov_deg: 50}
 flight:
   fps: 8

@@ -70,7 +70,10 @@ TEST(ShippedLut, CellsOfTheFirstAndLastTurbidityAreWhatTheBakeProduces) {
 // Stated in docs/thesis-model.md, from the default bake: the Perez function cannot follow the
 // physical sky closely (the limb brightening at altitude, the horizon band at a low sun, the
 // twilight sky with the sun below the horizon), so the bounds are loose; they catch a fit that went
-// wrong, not the model's limits. Twilight cells (sun zenith > 90 deg) have their own bounds.
+// wrong, not the model's limits. Twilight cells (sun zenith > 90 deg) have their own bounds: since
+// reference solver version 6 put the Earth's shadow right (the twilight sky darker away from the
+// sun, docs/reference-solver.md), the Perez function fits those skies worse: worst RMS 0.413 and
+// worst direction 1.16 (version 5: 0.322 and 0.942, bounds 0.35 and 1.0), so 0.45 and 1.25.
 TEST(ShippedLut, FitsConvergedWithResidualsBelowTheStatedBounds) {
   const ThesisLut lut = read_lut(kShippedLut);
   std::vector<double> rms;
@@ -80,8 +83,8 @@ TEST(ShippedLut, FitsConvergedWithResidualsBelowTheStatedBounds) {
         const FitStatistics& f = lut.cell(l, t, s).fit;
         const bool twilight = lut.grid.sun_zeniths_deg[s] > 90.0;
         EXPECT_TRUE(f.converged);
-        EXPECT_LT(f.rms_rel_Y, twilight ? 0.35 : 0.30) << l << " " << t << " " << s;
-        EXPECT_LT(f.max_rel_Y, twilight ? 1.0 : 0.80) << l << " " << t << " " << s;
+        EXPECT_LT(f.rms_rel_Y, twilight ? 0.45 : 0.30) << l << " " << t << " " << s;
+        EXPECT_LT(f.max_rel_Y, twilight ? 1.25 : 0.80) << l << " " << t << " " << s;
         EXPECT_LT(f.max_abs_dx, twilight ? 0.10 : 0.06) << l << " " << t << " " << s;
         EXPECT_LT(f.max_abs_dy, twilight ? 0.10 : 0.06) << l << " " << t << " " << s;
         if (!twilight) rms.push_back(f.rms_rel_Y);
