@@ -87,6 +87,16 @@ add_compile_definitions(SKYRENDER_VERSION="${PROJECT_VERSION}")
 
 enable_testing()
 
+# One disk cache of model tables (the reference solver's and `precomputed`'s) for the tests that use
+# the full-resolution tables of an atmosphere (tests/CMakeLists.txt). It holds tables of this
+# build's code: a library that decides their values calls skyrender_clears_test_model_cache, and
+# when it is rebuilt the cache goes, so that no test reads tables of older code (whose solver
+# version may not have been bumped).
+set(SKYRENDER_TEST_MODEL_CACHE ${CMAKE_BINARY_DIR}/tests/model-cache)
+function(skyrender_clears_test_model_cache target)
+  add_custom_command(TARGET ${target} POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${SKYRENDER_TEST_MODEL_CACHE} VERBATIM)
+endfunction()
+
 add_subdirectory(core)
 add_subdirectory(raytrace)
 add_subdirectory(cli)

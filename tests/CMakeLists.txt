@@ -1,17 +1,37 @@
-# Tests: one GoogleTest executable per area. Labels: "slow" marks physics checks that take more
-# than a few seconds (they stay in CI's Release suite; `ctest -LE slow` skips them locally);
-# "heavy" marks fast-enough physics checks whose cost under the sanitizers is the full-resolution
-# spectral solver (CI runs them in the Release suite only).
+# Tests: one GoogleTest executable per area. Every test runs in one of two builds
+# (scripts/test.sh): the labels below in the Release build, every other test in the sanitizer
+# build (scripts/test-sanitize.sh), which does not build the labelled ones.
+#   slow   physics checks that take more than a few seconds (`ctest -LE slow` skips them locally)
+#   heavy  fast-enough physics checks whose cost under the sanitizers is the full-resolution solver
+#   golden the golden frames: the Release build's bytes, from full-resolution tables
+#   farm   the render-farm scripts (tests/farm), which run the Release executable
+# A label that sends a test to the Release build only:
+set(SKYRENDER_RELEASE_LABELS slow heavy golden farm)
+# ... as the ctest label expression scripts/test.sh reads.
+list(JOIN SKYRENDER_RELEASE_LABELS "|" _release_label_regex)
+file(WRITE ${CMAKE_BINARY_DIR}/release-test-labels "${_release_label_regex}\n")
+# SKYRENDER_TEST_MODEL_CACHE (top CMakeLists.txt): the model tables of the tests that use the
+# full-resolution tables of an atmosphere: the hard cases, the golden frames, the pipeline tests,
+# the shipped LUT against the solver and `precomputed`'s accuracy (several share atmospheres;
+# CacheEntryLock makes the first test that needs a table build it while the others wait).
 include(GoogleTest)
 
-# skyrender_add_gtest(NAME SOURCES a.cpp b.cpp LIBS sr_x sr_y [DEFINITIONS X=1] [LABELS slow] [TIMEOUT s])
+# skyrender_add_gtest(NAME SOURCES a.cpp b.cpp LIBS sr_x sr_y [DEFINITIONS X=1] [LABELS slow] [TIMEOUT s]
+#                     [COST s])
+# COST: about how long each of its tests runs (seconds, the 2.6 GHz CI machine). ctest -j starts
+# the costliest first; without it a clean build's ctest starts them in order, and a long test that
+# starts last runs alone on the last minutes.
 function(skyrender_add_gtest name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS;DEFINITIONS" ${ARGN})
-  # The sanitizer build (scripts/test-sanitize.sh) runs neither the `slow` physics checks nor the
-  # `heavy` ones (physics at full table resolution, whose code the lighter tests run under the
-  # sanitizers too): it does not build them either, which keeps CI within its time on slow CPUs.
-  if(SKYRENDER_SANITIZE AND ("slow" IN_LIST ARG_LABELS OR "heavy" IN_LIST ARG_LABELS))
-    return()
+  cmake_parse_arguments(ARG "" "TIMEOUT;COST" "SOURCES;LIBS;LABELS;DEFINITIONS" ${ARGN})
+  # The sanitizer build (scripts/test-sanitize.sh) neither builds nor runs the Release build's
+  # tests (physics at full table resolution, whose code the lighter tests run under the
+  # sanitizers too), which keeps CI within its time on slow CPUs.
+  if(SKYRENDER_SANITIZE)
+    foreach(_label IN LISTS ARG_LABELS)
+      if(_label IN_LIST SKYRENDER_RELEASE_LABELS)
+        return()
+      endif()
+    endforeach()
   endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main skyrender_warnings)
@@ -34,6 +54,9 @@ function(skyrender_add_gtest name)
   set(_props TIMEOUT ${ARG_TIMEOUT})
   if(ARG_LABELS)
     list(APPEND _props LABELS "${ARG_LABELS}")
+  endif()
+  if(ARG_COST)
+    list(APPEND _props COST ${ARG_COST})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${_props})
 endfunction()

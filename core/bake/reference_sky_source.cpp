@@ -10,19 +10,19 @@
 namespace skyrender {
 namespace {
 
-// The solver's settings for the bake: converged multiple scattering at full table resolution,
-// no disk cache (a bake must not depend on what an earlier run left behind).
-SolverSettings bake_solver_settings() {
+// The solver's settings for the bake: converged multiple scattering at full table resolution.
+SolverSettings bake_solver_settings(const std::filesystem::path& cache_dir) {
   SolverSettings s;
   s.scattering_orders = 0;
   s.resolution_scale = 1.0;
+  s.cache_dir = cache_dir;
   return s;
 }
 
 class ReferenceSkySource final : public AtmosphereModel {
  public:
-  ReferenceSkySource(const AtmosphereParameters& p, double turbidity)
-      : solver_(Atmosphere(p).with_turbidity(turbidity), bake_solver_settings()), ground_radius_m_(p.ground_radius_m) {}
+  ReferenceSkySource(const AtmosphereParameters& p, double turbidity, const std::filesystem::path& cache_dir)
+      : solver_(Atmosphere(p).with_turbidity(turbidity), bake_solver_settings(cache_dir)), ground_radius_m_(p.ground_radius_m) {}
 
   std::string_view name() const override { return "reference"; }
   std::string valid_range() const override { return "the reference solver's"; }
@@ -53,8 +53,9 @@ class ReferenceSkySource final : public AtmosphereModel {
 
 }  // namespace
 
-std::unique_ptr<AtmosphereModel> make_reference_sky_source(const AtmosphereParameters& parameters, double turbidity) {
-  return std::make_unique<ReferenceSkySource>(parameters, turbidity);
+std::unique_ptr<AtmosphereModel> make_reference_sky_source(const AtmosphereParameters& parameters, double turbidity,
+                                                           const std::filesystem::path& cache_dir) {
+  return std::make_unique<ReferenceSkySource>(parameters, turbidity, cache_dir);
 }
 
 std::string reference_sky_source_version() {

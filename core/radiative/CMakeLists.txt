@@ -6,3 +6,4 @@ target_link_libraries(sr_radiative PUBLIC sr_atmosphere sr_spectral sr_common TB
 # Floating-point traps are never enabled in skyrender; without -fno-trapping-math GCC will not
 # if-convert the clamps of the 48-wide spectral loops (exp_neg), so they would not vectorise.
 target_compile_options(sr_radiative PRIVATE -fno-trapping-math)
+skyrender_clears_test_model_cache(sr_radiative)  # its code decides the tables' values

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "core/common/error.h"
+#include "core/common/file_lock.h"
 #include "core/radiative/multiple_scattering.h"
 #include "core/radiative/table_cache.h"
 
@@ -28,7 +30,11 @@ ReferenceSolver::ReferenceSolver(const Atmosphere& atmosphere, const SolverSetti
     throw InputError("reference solver: table sizes must have phi = quad_phi / 2 + 1, quad_phi even, >= 2 nodes per axis");
   grid_ = std::make_unique<TableGrid>(sizes, atm_.ground_radius_m(), atm_.top_radius_m());
   const std::string key = scattering_cache_key(atm_.parameters(), sizes, settings.scattering_orders);
+  // Held while the tables are read or computed and written: another process that needs the same
+  // tables meanwhile waits for them instead of computing them too.
+  std::optional<CacheEntryLock> lock;
   if (!settings.cache_dir.empty()) {
+    lock.emplace(scattering_cache_file(settings.cache_dir, key));
     if (auto cached = load_cached_tables(settings.cache_dir, key); cached && cached->sizes == sizes) {
       tables_ = std::move(*cached);
       from_cache_ = true;

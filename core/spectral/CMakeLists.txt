@@ -11,3 +11,4 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 add_library(sr_spectral STATIC color.cpp spectral_data.cpp)
 target_include_directories(sr_spectral PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(sr_spectral PUBLIC sr_common PRIVATE skyrender_warnings)
+skyrender_clears_test_model_cache(sr_spectral)  # its code decides the tables' values

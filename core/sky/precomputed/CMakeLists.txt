@@ -2,3 +2,4 @@
 # Bruneton's parametrisation and read per pixel (docs/precomputed-model.md).
 add_library(sr_sky_precomputed STATIC precomputed_tables.cpp precomputed_model.cpp)
 target_link_libraries(sr_sky_precomputed PUBLIC sr_radiative sr_atmosphere sr_spectral sr_common PRIVATE TBB::tbb skyrender_warnings)
+skyrender_clears_test_model_cache(sr_sky_precomputed)  # its code decides the tables' values

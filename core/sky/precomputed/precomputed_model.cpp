@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include <tbb/parallel_for.h>
@@ -11,6 +12,7 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/fast_angles.h"
+#include "core/common/file_lock.h"
 #include "core/common/fnv1a.h"
 #include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
@@ -67,6 +69,9 @@ void PrecomputedModel::load_or_build() {
   const std::size_t want_main = 3 * main_axes(s).count();
   const std::filesystem::path file =
       settings_.cache_dir.empty() ? std::filesystem::path() : settings_.cache_dir / ("precomputed-" + hex64(fnv1a64(key)) + ".bin");
+  // As the reference solver's tables (core/common/file_lock.h): one process builds, the others wait.
+  std::optional<CacheEntryLock> lock;
+  if (!file.empty()) lock.emplace(file);
   if (!file.empty() && std::filesystem::exists(file)) {
     try {
       PrecomputedTables t = PrecomputedTables::deserialize(read_file(file), key, file.string());
