@@ -9,7 +9,9 @@ target_compile_definitions(sr_pipeline_test_support PRIVATE SKYRENDER_SOURCE_DIR
 target_link_libraries(sr_pipeline_test_support PRIVATE skyrender_warnings)
 
 skyrender_add_gtest(golden_tests SOURCES golden_test.cpp LIBS sr_pipeline_test_support sr_sky LABELS golden COST 20)
-add_dependencies(golden_tests skyrender)
+if(TARGET golden_tests)  # not in the sanitizer build (label golden)
+  add_dependencies(golden_tests skyrender)
+endif()
 
 skyrender_add_gtest(diff_command_tests SOURCES diff_command_test.cpp LIBS sr_pipeline_test_support OpenImageIO::OpenImageIO)
 add_dependencies(diff_command_tests skyrender)
