@@ -92,7 +92,8 @@ enable_testing()
 # build's code: a library that decides their values calls skyrender_clears_test_model_cache, and
 # when it is rebuilt the cache goes, so that no test reads tables of older code (whose solver
 # version may not have been bumped).
-set(SKYRENDER_TEST_MODEL_CACHE ${CMAKE_BINARY_DIR}/tests/model-cache)
+set(SKYRENDER_TEST_MODEL_CACHE ${CMAKE_BINARY_DIR}/tests/model-cache)  # XDG_CACHE_HOME of the tests' runs of the executable
+set(SKYRENDER_TEST_TABLE_DIR ${SKYRENDER_TEST_MODEL_CACHE}/skyrender)  # where those runs keep tables: the in-process tests' cache_dir
 function(skyrender_clears_test_model_cache target)
   add_custom_command(TARGET ${target} POST_BUILD COMMAND ${CMAKE_COMMAND} -E rm -rf ${SKYRENDER_TEST_MODEL_CACHE} VERBATIM)
 endfunction()

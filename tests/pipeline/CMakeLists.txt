@@ -5,7 +5,8 @@
 set(_pipeline_cache ${SKYRENDER_TEST_MODEL_CACHE})
 add_library(sr_pipeline_test_support STATIC pipeline_test_support.cpp)
 target_compile_definitions(sr_pipeline_test_support PRIVATE SKYRENDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           SKYRENDER_BINARY="$<TARGET_FILE:skyrender>" SKYRENDER_PIPELINE_CACHE_DIR="${_pipeline_cache}")
+                           SKYRENDER_BINARY="$<TARGET_FILE:skyrender>" SKYRENDER_PIPELINE_CACHE_DIR="${_pipeline_cache}"
+                           SKYRENDER_PIPELINE_TABLE_DIR="${SKYRENDER_TEST_TABLE_DIR}")
 target_link_libraries(sr_pipeline_test_support PRIVATE skyrender_warnings)
 
 skyrender_add_gtest(golden_tests SOURCES golden_test.cpp LIBS sr_pipeline_test_support sr_sky LABELS golden COST 20)

@@ -19,7 +19,7 @@ namespace skyrender {
 namespace {
 
 namespace fs = std::filesystem;
-using pipeline_test::shared_cache_dir;
+using pipeline_test::shared_table_dir;
 
 constexpr double kDeg = kPi / 180.0;
 const double kSunZenithsDeg[] = {0, 45, 89, 90, 91, 96};
@@ -64,7 +64,7 @@ class HardCases : public testing::TestWithParam<std::string> {};
 
 TEST_P(HardCases, FiniteNonNegativeOrRefused) {
   ModelBuildOptions build;
-  build.cache_dir = shared_cache_dir();
+  build.cache_dir = shared_table_dir();
   EXPECT_FALSE(make_model(GetParam(), build)->valid_range().empty());
   int answered = 0;
   std::map<std::string, int> refusals;

@@ -180,5 +180,6 @@ std::vector<std::string> files_below(const fs::path& dir) {
 fs::path source_tests_dir(const std::string& name) { return fs::path(SKYRENDER_SOURCE_DIR) / "tests" / name; }
 
 std::string shared_cache_dir() { return SKYRENDER_PIPELINE_CACHE_DIR; }
+std::string shared_table_dir() { return SKYRENDER_PIPELINE_TABLE_DIR; }
 
 }  // namespace skyrender::pipeline_test

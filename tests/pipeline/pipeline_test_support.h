@@ -47,8 +47,12 @@ std::vector<std::string> files_below(const std::filesystem::path& dir);
 // The source tree's folder of this area's data: SKYRENDER_SOURCE_DIR/tests/<name>.
 std::filesystem::path source_tests_dir(const std::string& name);
 
-// Folder for precomputed model tables shared by the pipeline tests of one build (the reference
-// model's scattering tables), so that each test process does not recompute them.
+// The XDG_CACHE_HOME of the tests' runs of the executable: one per build, shared by every test
+// that needs an atmosphere's full-resolution tables (SKYRENDER_TEST_MODEL_CACHE), so that each
+// test process does not recompute them.
 std::string shared_cache_dir();
+// The folder where those runs keep their tables (shared_cache_dir()/skyrender): what a test that
+// builds a model in process passes as its cache_dir, to share the same tables.
+std::string shared_table_dir();
 
 }  // namespace skyrender::pipeline_test

@@ -9,7 +9,7 @@ skyrender_add_gtest(sky_perez_lut_tests
 skyrender_add_gtest(sky_perez_lut_reference_tests
   SOURCES reference_comparison_test.cpp
   LIBS sr_perez_lut sr_bake
-  DEFINITIONS SKYRENDER_TEST_MODEL_CACHE="${SKYRENDER_TEST_MODEL_CACHE}"
+  DEFINITIONS SKYRENDER_TEST_TABLE_DIR="${SKYRENDER_TEST_TABLE_DIR}"
   LABELS slow
   TIMEOUT 900
   COST 70)

@@ -178,7 +178,7 @@ struct LayerErrors {
 AtmosphereModel* layer_reference(double turbidity) {
   static std::map<double, std::unique_ptr<AtmosphereModel>> sources;
   std::unique_ptr<AtmosphereModel>& s = sources[turbidity];
-  if (!s) s = make_reference_sky_source(AtmosphereParameters{}, turbidity, SKYRENDER_TEST_MODEL_CACHE);
+  if (!s) s = make_reference_sky_source(AtmosphereParameters{}, turbidity, SKYRENDER_TEST_TABLE_DIR);
   return s.get();
 }
 
@@ -289,7 +289,7 @@ TEST(ShippedLut, HoldsBetweenItsLayers) {
 
 TEST(ThesisAgainstReference, AtAndBetweenTheLayers) {
   const ThesisLut lut = read_lut(kShippedLut);
-  auto reference = make_reference_sky_source(AtmosphereParameters{}, 3.0, SKYRENDER_TEST_MODEL_CACHE);
+  auto reference = make_reference_sky_source(AtmosphereParameters{}, 3.0, SKYRENDER_TEST_TABLE_DIR);
   std::printf("| altitude km | sun zenith deg | lagrange median | p95 | max dxy | log-luminance median | p95 | max dxy |\n");
   for (double h_km : {0.0, 3.0, 6.0, 9.0, 12.0, 16.0, 20.0, 25.0, 30.0})
     for (double sun : {30.0, 60.0, 86.0, 93.0}) {
@@ -319,7 +319,7 @@ TEST(ThesisAgainstReference, BetweenCellsTheInterpolationCostsLessThanTheFit) {
   const ThesisLut lut = read_lut(kShippedLut);
   std::printf("| altitude km | T | sun zenith deg | interpolated median | p95 | fitted here median | p95 |\n");
   for (double T : {5.0, 3.0}) {
-    auto reference = make_reference_sky_source(AtmosphereParameters{}, T, SKYRENDER_TEST_MODEL_CACHE);  // its tables: once per T
+    auto reference = make_reference_sky_source(AtmosphereParameters{}, T, SKYRENDER_TEST_TABLE_DIR);  // its tables: once per T
     for (double sun : {35.0, 62.5, 84.5, 89.5}) {
       for (double h_km : {0.0, 12.0}) {
         const SkyConditions c{h_km * 1000.0, sun * kDeg};

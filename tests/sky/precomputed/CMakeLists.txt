@@ -4,5 +4,5 @@
 skyrender_add_gtest(sky_precomputed_tests SOURCES precomputed_model_test.cpp LIBS sr_sky_precomputed
                     DEFINITIONS SKYRENDER_TEST_TABLE_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/table-cache" COST 30)
 skyrender_add_gtest(sky_precomputed_accuracy_tests SOURCES precomputed_accuracy_test.cpp LIBS sr_sky_precomputed
-                    DEFINITIONS SKYRENDER_TEST_TABLE_CACHE_DIR="${SKYRENDER_TEST_MODEL_CACHE}"
+                    DEFINITIONS SKYRENDER_TEST_TABLE_CACHE_DIR="${SKYRENDER_TEST_TABLE_DIR}"
                     LABELS slow TIMEOUT 1200 COST 60)
