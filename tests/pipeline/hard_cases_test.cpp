@@ -1,6 +1,6 @@
 // Hard cases stay finite (issue 5): every model of make_model, over a grid of sun zeniths
 // {0, 45, 89, 90, 91, 96} deg, observer altitudes {0, 1 mm, 5999.9 m, 6000 m, 29999 m, 30000 m}
-// and turbidities {1, 1.5, 10}, viewing straight up, straight down, exactly horizontal (towards,
+// and turbidities {1, 1.5, 10} ({1, 10} for the table models, below), viewing straight up, straight down, exactly horizontal (towards,
 // across and away from the sun) and grazing the ground sphere (at and just either side of the
 // geometric horizon), with segments of {0, 1 mm, 600 km}: finite, non-negative radiance and
 // transmittance in [0, 1] that does not grow with the length — or a documented refusal.
@@ -25,6 +25,11 @@ constexpr double kDeg = kPi / 180.0;
 const double kSunZenithsDeg[] = {0, 45, 89, 90, 91, 96};
 const double kAltitudesM[] = {0, 1e-3, 5999.9, 6000, 29999, 30000};
 const double kTurbidities[] = {1, 1.5, 10};
+// The table models (`reference`, `precomputed`: one full precomputation per turbidity, the slow
+// executable's whole cost) skip 1.5: it is in the grid as the low end of the thesis LUT and of the
+// analytic models' ranges, where those switch between fits or refuse; a table model has no
+// boundary there, and T = 1 is the clearer of its two clear skies.
+bool grid_turbidity_for(const std::string& model, double t) { return t != 1.5 || (model != "reference" && model != "precomputed"); }
 const double kLengthsM[] = {0, 1e-3, 600e3};
 
 struct View {
@@ -69,6 +74,7 @@ TEST_P(HardCases, FiniteNonNegativeOrRefused) {
   int answered = 0;
   std::map<std::string, int> refusals;
   for (const double t : kTurbidities) {
+    if (!grid_turbidity_for(GetParam(), t)) continue;
     // The turbidity is the atmosphere's: one model per turbidity, as the renderer builds it.
     build.atmosphere.turbidity = t;
     const std::unique_ptr<AtmosphereModel> model = make_model(GetParam(), build);

@@ -59,8 +59,12 @@ TEST(ReferenceModel, IdentityNamesTheSolverAndChangesWithTheAtmosphere) {
   EXPECT_NE(ReferenceModel(AtmosphereParameters{}, orders).identity(), a.identity());
 }
 
+// Which prepare() rebuilds, not what it builds: small view tables (their size changes nothing here;
+// at the default size the three tables were most of this test's 81 s under the sanitizers).
 TEST(ReferenceModel, PrepareRebuildsOnlyWhenConditionsChange) {
-  ReferenceModel m(AtmosphereParameters{}, coarse());
+  ReferenceModelSettings small = coarse();
+  small.view_table = {24, 8, 24, 8};
+  ReferenceModel m(AtmosphereParameters{}, small);
   const SkyConditions a{2000.0, 40 * kDegToRad};
   EXPECT_TRUE(m.prepare(a));
   EXPECT_FALSE(m.prepare(a));
@@ -75,7 +79,7 @@ TEST(ReferenceModel, PrepareRebuildsOnlyWhenConditionsChange) {
   // The turbidity is the atmosphere's, fixed when the model is built.
   AtmosphereParameters hazy;
   hazy.turbidity = 5.0;
-  ReferenceModelSettings tiny = coarse();
+  ReferenceModelSettings tiny = small;
   tiny.resolution_scale = 0.25;  // only the solver's atmosphere is checked here
   ReferenceModel h(hazy, tiny);
   h.prepare(a);
