@@ -23,7 +23,7 @@ fi
 start=$(date +%s)
 (cd build && ctest --output-on-failure -j"$(nproc)" -L "$(cat release-test-labels)" "$@")
 release=$(date +%s)
-./scripts/test-sanitize.sh -LE "$(cat build/release-test-labels)" "$@"
+./scripts/test-sanitize.sh "$@"
 sanitized=$(date +%s)
 ./scripts/check-lane-widths.sh
 echo "test.sh: Release suite $((release - start)) s, sanitizer build and suite $((sanitized - release)) s, lane widths $(($(date +%s) - sanitized)) s"

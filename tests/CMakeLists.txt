@@ -45,9 +45,8 @@ function(skyrender_add_gtest name)
   # timeout (Determinism took 501 s of 600 under ASan with another job running).
   if(SKYRENDER_SANITIZE)
     math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * 3")
-    # Tests may leave to the Release suite what costs minutes under the sanitizers and adds no
-    # code path there (the full-resolution reference tables): SKYRENDER_SANITIZED says so.
-    target_compile_definitions(${name} PRIVATE SKYRENDER_SANITIZED=1)
+    # No test skips itself here: what belongs to the Release build has a label there (above), so
+    # a skip under the sanitizers would be a check that runs nowhere.
   endif()
   # An empty LABELS value would swallow the next property name (the tests got the label
   # "TIMEOUT" and no timeout): add LABELS only when there are labels.

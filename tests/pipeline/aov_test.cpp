@@ -88,11 +88,6 @@ const std::set<std::string> kAllChannels = {"R", "G", "B", "Z", "transmittance.R
 class AovFile : public testing::TestWithParam<const char*> {};
 
 TEST_P(AovFile, LayersComposeToTheBeautyWithTheRenderersDepthAndHits) {
-#ifdef SKYRENDER_SANITIZED
-  // The reference's full-resolution tables take minutes under the sanitizers (golden_test.cpp):
-  // the Release suite runs this case; with the shared cache of the goldens it costs seconds.
-  if (std::string(GetParam()) == "reference") GTEST_SKIP() << "reference: checked by the Release suite";
-#endif
   TempDir dir(std::string("aov_") + GetParam());
   const std::string scene = dir / "scene.yaml";
   write_text(scene, kScene);

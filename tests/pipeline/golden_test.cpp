@@ -51,13 +51,6 @@ class GoldenFrame : public testing::TestWithParam<GoldenCase> {};
 
 TEST_P(GoldenFrame, MatchesTheGolden) {
   const GoldenCase& c = GetParam();
-#ifdef SKYRENDER_SANITIZED
-  // Each golden scene's atmosphere needs the reference's full-resolution tables: ~2 minutes each
-  // under the sanitizers (and `precomputed` its own, 2.1 M solver rays). The Release suite checks
-  // these goldens; the models' code runs under the sanitizers in sky_reference_tests and
-  // sky_precomputed_tests (coarse tables) and in the renders of other tests.
-  if (c.model == "reference" || c.model == "precomputed") GTEST_SKIP() << c.model << " goldens: checked by the Release suite";
-#endif
   const fs::path scene = source_tests_dir("golden") / "scenes" / (c.scene + ".yaml");
   const fs::path golden = source_tests_dir("golden") / "frames" / c.scene / c.model;
   TempDir out("golden_" + c.scene + "_" + c.model);
@@ -106,11 +99,7 @@ TEST(Determinism, BitIdenticalForOneAndTwoThreadsAndBetweenRuns) {
   TempDir dir("determinism");
   const std::vector<std::string> runs = {"t1", "t2", "t2_again"};
   const std::vector<std::string> threads = {"1", "2", "2"};
-#ifdef SKYRENDER_SANITIZED
-  const std::vector<std::string> models = {"nielsen"};  // reference: see MatchesTheGolden
-#else
   const std::vector<std::string> models = {"reference", "nielsen"};
-#endif
   for (const std::string& model : models) {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const CommandResult r = run_skyrender({"render", scene.string(), "--model", model, "--threads", threads[i], "--frames", "0:1", "--out",
