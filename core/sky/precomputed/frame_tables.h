@@ -29,11 +29,12 @@ struct FrameTables {
   // Sky slice: [mu node][phi node] of the 4D grid, 9 floats: rest Rgb, M Rgb, ground Rgb.
   int sky_mu = 0, sky_phi = 0;
   std::vector<float> sky;
-  // Transmittance table: [row][distance], 3 floats: -ln T per channel; per row its length to the
-  // ground or the top (m).
+  // Transmittance table: [row][distance], 3 floats: -ln T per channel, then 4 floats of padding
+  // (the per-pixel path reads nodes four floats at a time); per row its length to the ground or
+  // the top (m).
   FrameTableSizes sizes;
   std::vector<float> depth;
-  std::vector<double> row_length_m;
+  std::vector<float> row_length_m;
   double horizon_cosine = 0.0;  // mu_h of the frame's observer
 };
 

@@ -19,6 +19,7 @@
 #include "core/radiative/table_cache.h"
 #include "core/radiative/float_spectrum.h"
 #include "core/spectral/spectral_data.h"
+#include "core/sky/precomputed/pixel_lanes.h"
 
 namespace skyrender {
 namespace {
@@ -228,10 +229,6 @@ void PrecomputedModel::sky_of(double mu, double nu, float out[3]) const {
 static double transmittance_row_cosine(double x, bool ground, double mu_h) {
   return ground ? mu_h - (1.0 + mu_h) * x * x : mu_h + (1.0 - mu_h) * x * x;
 }
-static double transmittance_row_unit(double mu, bool ground, double mu_h) {
-  const double y = ground ? (mu_h - mu) / std::max(1e-12, 1.0 + mu_h) : (mu - mu_h) / std::max(1e-12, 1.0 - mu_h);
-  return std::sqrt(std::clamp(y, 0.0, 1.0));
-}
 
 // The frame tables (frame_tables.h).
 void PrecomputedModel::build_frame_tables() {
@@ -265,7 +262,7 @@ void PrecomputedModel::build_frame_tables() {
   f.sizes = settings_.frame;
   const int half = f.sizes.rows_per_half, rows = 2 * half, nd = f.sizes.distances;
   f.row_length_m.assign(rows, 0.0);
-  f.depth.assign(3 * static_cast<std::size_t>(rows) * nd, 0.0f);
+  f.depth.assign(3 * static_cast<std::size_t>(rows) * nd + 4, 0.0f);  // + padding (pixel_lanes.h)
   const double Rg = b.ground_m, q = Rg / r_m_, mu_h = -std::sqrt(std::max(0.0, 1.0 - q * q));
   f.horizon_cosine = mu_h;
   tbb::parallel_for(0, rows, [&](int row) {
@@ -273,7 +270,7 @@ void PrecomputedModel::build_frame_tables() {
     double mu = transmittance_row_cosine(static_cast<double>(ground ? row : row - half) / (half - 1), ground, mu_h);
     mu = std::clamp(ground ? std::min(mu, mu_h - 1e-7) : std::max(mu, mu_h + 1e-7), -1.0, 1.0);
     const double D = std::max(0.0, atm_.distance_to_boundary_m(r_m_, mu));
-    f.row_length_m[row] = D;
+    f.row_length_m[row] = static_cast<float>(D);
     for (int j = 1; j < nd; ++j) {
       const double x = static_cast<double>(j) / (nd - 1);
       float t[3];
@@ -282,99 +279,35 @@ void PrecomputedModel::build_frame_tables() {
       for (int k = 0; k < 3; ++k) out[k] = -std::log(std::max(t[k], 1e-30f));
     }
   });
+  build_pixel_frame();
 }
 
-void PrecomputedModel::view_units(double mu, double nu, bool meets_ground, float& u_mu, float& u_phi) const {
+// The per-pixel path's constants (pixel_lanes.h), in double here and rounded once to float.
+void PrecomputedModel::build_pixel_frame() {
   const BrunetonRadii& b = tables_->radii;
-  u_mu = static_cast<float>(unit_from_view_cosine(r_m_, mu, meets_ground, b.ground_m, b.top_m, b.horizon_top_m()));
-  const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s_ * mu_s_)));
-  const double cos_phi = sines > 1e-12 ? std::clamp((nu - mu * mu_s_) / sines, -1.0, 1.0) : 1.0;
-  u_phi = static_cast<float>(fast_acos(cos_phi) * (1.0 / kPi));
-}
-
-// L = rest + P_M(nu) M [+ ground], bilinear in the slice's (u_mu, u_phi).
-void PrecomputedModel::read_sky(double mu, double nu, float out[3]) const {
-  const FrameTables& f = frame_;
-  const bool meets = ray_meets_ground(r_m_, mu, atm_.ground_radius_m());
-  float u_mu, u_phi, wm, wp;
-  view_units(mu, nu, meets, u_mu, u_phi);
-  int im, ip;
-  const int half = f.sky_mu / 2;
-  axis_cell(u_mu, half, im, wm);
-  if (!meets) im += half;
-  axis_cell(u_phi, f.sky_phi, ip, wp);
-  float acc[9] = {};
-  for (int c = 0; c < 4; ++c) {
-    const int dm = c >> 1, dp = c & 1;
-    const float w = (dm ? wm : 1.0f - wm) * (dp ? wp : 1.0f - wp);
-    const float* v = f.sky.data() + 9 * (static_cast<std::size_t>(im + dm) * f.sky_phi + ip + dp);
-    for (int k = 0; k < 9; ++k) acc[k] += w * v[k];
-  }
-  const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
-  for (int k = 0; k < 3; ++k) out[k] = std::max(0.0f, acc[k] + phase * acc[k + 3] + (meets ? acc[k + 6] : 0.0f));
-}
-
-// The segment of length d as the pixel reads it:
-//   T from the transmittance table, bilinear in (row of the ray's half, distance: per row linear in
-//     d between its nodes) on the optical depth;
-//   S(x) from the sky slice (rest and M parts, no ground), S(y) from the 4D table at y;
-//   S(x, y) = max(S(x) - T S(y), 0) with P_M at the pixel's nu.
-void PrecomputedModel::read_segment(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const {
-  for (int k = 0; k < 3; ++k) transmittance[k] = 1.0f, inscatter[k] = 0.0f;
-  if (!(length_m > 0.0)) return;
-  const FrameTables& f = frame_;
-  const double r = r_m_, Rg = atm_.ground_radius_m();
-  const bool meets = ray_meets_ground(r, mu, Rg);
-  const double d = std::min(length_m, atm_.distance_to_boundary_m(r, mu));
-  if (!(d > 0.0)) return;
-  float u_mu, u_phi;
-  view_units(mu, nu, meets, u_mu, u_phi);
-  // T.
-  const int half = f.sizes.rows_per_half, nd = f.sizes.distances;
-  int im;
-  float wm;
-  axis_cell(static_cast<float>(transmittance_row_unit(mu, meets, f.horizon_cosine)), half, im, wm);
-  if (!meets) im += half;
-  float depth[3] = {0.0f, 0.0f, 0.0f};
-  for (int dm = 0; dm < 2; ++dm) {
-    const double D = f.row_length_m[im + dm];
-    const double dc = std::min(d, D);
-    const float x = D > 0.0 ? static_cast<float>(std::sqrt(dc / D)) : 0.0f;
-    int j;
-    float wj;
-    axis_cell(x, nd, j, wj);
-    // Linear in d between the two nodes (the optical depth is nearly linear in d there; linear in
-    // x = sqrt(d / D) it was 2.2 times too large at d = d_1 / 5).
-    const double xj = static_cast<double>(j) / (nd - 1), xj1 = static_cast<double>(j + 1) / (nd - 1);
-    const double dj = D * xj * xj, dj1 = D * xj1 * xj1;
-    wj = dj1 > dj ? static_cast<float>(std::clamp((dc - dj) / (dj1 - dj), 0.0, 1.0)) : 0.0f;
-    const float w = dm ? wm : 1.0f - wm;
-    const float* v = f.depth.data() + 3 * (static_cast<std::size_t>(im + dm) * nd + j);
-    for (int k = 0; k < 3; ++k) depth[k] += w * (v[k] * (1.0f - wj) + v[k + 3] * wj);
-  }
-  for (int k = 0; k < 3; ++k) transmittance[k] = std::exp(-depth[k]);
-  // S(x) from the slice.
-  int is, ip;
-  float ws, wp;
-  axis_cell(u_mu, f.sky_mu / 2, is, ws);
-  if (!meets) is += f.sky_mu / 2;
-  axis_cell(u_phi, f.sky_phi, ip, wp);
-  float sx[6] = {};
-  for (int c = 0; c < 4; ++c) {
-    const int dm = c >> 1, dp = c & 1;
-    const float w = (dm ? ws : 1.0f - ws) * (dp ? wp : 1.0f - wp);
-    const float* v = f.sky.data() + 9 * (static_cast<std::size_t>(is + dm) * f.sky_phi + ip + dp);
-    for (int k = 0; k < 6; ++k) sx[k] += w * v[k];
-  }
-  // S(y) from the 4D table.
-  const double r_y = std::clamp(std::sqrt(std::max(0.0, d * d + 2.0 * r * mu * d + r * r)), Rg, atm_.top_radius_m());
-  const double mu_y = std::clamp((r * mu + d) / r_y, -1.0, 1.0);
-  const double mu_s_y = std::clamp((r * mu_s_ + d * nu) / r_y, -1.0, 1.0);
-  float sy[6];
-  air_->read<fast_acos>(r_y, mu_y, mu_s_y, nu, meets, sy);
-  const float phase = static_cast<float>(cornette_shanks(tables_->aerosol_g, nu));
-  for (int k = 0; k < 3; ++k)
-    inscatter[k] = std::max(0.0f, sx[k] - transmittance[k] * sy[k] + phase * (sx[k + 3] - transmittance[k] * sy[k + 3]));
+  const double r = r_m_, Rg = b.ground_m, Rt = b.top_m, H = b.horizon_top_m();
+  const double rho2 = std::max(0.0, (r - Rg) * (r + Rg)), rho = std::sqrt(rho2);
+  PixelFrame& p = pixel_;
+  p.r_m = static_cast<float>(r);
+  p.mu_s = static_cast<float>(mu_s_);
+  p.sin_s = static_cast<float>(sin_s_);
+  p.mu_h = static_cast<float>(frame_.horizon_cosine);
+  p.rho2_m2 = static_cast<float>(rho2);
+  p.top_minus_r2_m2 = static_cast<float>(std::max(0.0, (Rt - r) * (Rt + r)));
+  p.altitude_m = static_cast<float>(r - Rg);
+  p.to_top_m = static_cast<float>(Rt - r);
+  p.ground_half_inv = rho - (r - Rg) > 0.0 ? static_cast<float>(1.0 / (rho - (r - Rg))) : 0.0f;
+  p.sky_half_inv = static_cast<float>(1.0 / (rho + H - (Rt - r)));
+  p.ground_m = static_cast<float>(Rg), p.top_m = static_cast<float>(Rt), p.horizon_top_m = static_cast<float>(H);
+  p.theta_s_max_rad = static_cast<float>(std::acos(tables_->sizes.min_sun_cosine));
+  const double g = tables_->aerosol_g;
+  p.phase_g = static_cast<float>(g);
+  p.phase_k = static_cast<float>(3.0 / (8.0 * kPi) * (1.0 - g * g) / (2.0 + g * g));
+  p.sky = frame_.sky.data(), p.sky_mu = frame_.sky_mu, p.sky_phi = frame_.sky_phi;
+  p.depth = frame_.depth.data(), p.row_length_m = frame_.row_length_m.data();
+  p.rows_per_half = frame_.sizes.rows_per_half, p.distances = frame_.sizes.distances;
+  p.air = tables_->air.data();
+  p.axes = main_axes(tables_->sizes);
 }
 
 static glm::dvec3 unit(const glm::dvec3& v) {
@@ -382,18 +315,25 @@ static glm::dvec3 unit(const glm::dvec3& v) {
   return len > 0.0 ? v / len : glm::dvec3(0, 0, 1);
 }
 
+// The per-direction forms are a batch of one (pixel_lanes.h): a view's answer does not depend on
+// the form that asked (the batch normalises the direction, in float).
+static ViewBatch one_view(const glm::dvec3& v, double length_m) {
+  ViewBatch b;
+  b.push(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), static_cast<float>(length_m));
+  b.pad();
+  return b;
+}
+
 Rgb PrecomputedModel::sky_radiance(const glm::dvec3& v) const {
-  const glm::dvec3 u = unit(v);
-  float c[3];
-  read_sky(u.z, u.x * sin_s_ + u.z * mu_s_, c);
-  return {c[0], c[1], c[2]};
+  RgbBatch c;
+  sky_radiance_batch(one_view(v, 0.0), c);
+  return c.at(0);
 }
 
 SegmentLight PrecomputedModel::segment(const glm::dvec3& v, double length_m) const {
-  const glm::dvec3 u = unit(v);
-  float t[3], s[3];
-  read_segment(u.z, u.x * sin_s_ + u.z * mu_s_, length_m, t, s);
-  return {{t[0], t[1], t[2]}, {s[0], s[1], s[2]}};
+  RgbBatch t, s;
+  segment_batch(one_view(v, length_m), t, s);
+  return {t.at(0), s.at(0)};
 }
 
 Rgb PrecomputedModel::sky_radiance_direct(const glm::dvec3& v) const {
@@ -411,15 +351,11 @@ SegmentLight PrecomputedModel::segment_direct(const glm::dvec3& v, double length
 }
 
 void PrecomputedModel::sky_radiance_batch(const ViewBatch& views, RgbBatch& radiance) const {
-  for (int i = 0; i < views.count; ++i) radiance.set(i, sky_radiance(glm::dvec3(views.x[i], views.y[i], views.z[i])));
+  precomputed_sky_batch(pixel_, views, radiance);
 }
 
 void PrecomputedModel::segment_batch(const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) const {
-  for (int i = 0; i < views.count; ++i) {
-    const SegmentLight s = segment(glm::dvec3(views.x[i], views.y[i], views.z[i]), views.length_m[i]);
-    transmittance.set(i, s.transmittance);
-    inscatter.set(i, s.inscatter);
-  }
+  precomputed_segment_batch(pixel_, views, transmittance, inscatter);
 }
 
 std::unique_ptr<AtmosphereModel> make_precomputed_model(const AtmosphereParameters& parameters,

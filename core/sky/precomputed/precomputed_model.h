@@ -22,6 +22,7 @@
 #include "core/atmosphere/atmosphere.h"
 #include "core/sky/atmosphere_model.h"
 #include "core/sky/precomputed/frame_tables.h"
+#include "core/sky/precomputed/pixel_lanes.h"
 #include "core/sky/precomputed/precomputed_tables.h"
 #include "core/sky/precomputed/table_lookup.h"
 
@@ -68,6 +69,8 @@ class PrecomputedModel : public AtmosphereModel {
   Rgb sky_radiance_direct(const glm::dvec3& view_sun_frame) const;
   SegmentLight segment_direct(const glm::dvec3& view_sun_frame, double length_m) const;
   double last_prepare_ms() const { return prepare_ms_; }
+  // What the per-pixel path reads for the prepared frame (pixel_lanes.h; the lane-width test).
+  const PixelFrame& pixel_frame() const { return pixel_; }
 
  private:
   Atmosphere atm_;
@@ -76,6 +79,7 @@ class PrecomputedModel : public AtmosphereModel {
   std::unique_ptr<TableReader<6>> air_;
   std::unique_ptr<TableReader<3>> ground_;
   FrameTables frame_;
+  PixelFrame pixel_{};  // what the per-pixel path reads (pixel_lanes.h), pointing into frame_ and tables_
   std::vector<float> transmittance_weights_;  // [channel][wavelength]: rgb_transmittance as a dot product
   double prepare_ms_ = 0.0;
   std::optional<SkyConditions> last_;
@@ -85,17 +89,14 @@ class PrecomputedModel : public AtmosphereModel {
 
   void load_or_build();
   void build_frame_tables();
+  void build_pixel_frame();
   // rest and M of the ray (r, mu) without the ground: six floats.
   void air(double r, double mu, double mu_s, double nu, bool meets_ground, float out[6]) const;
-  // (u_mu, u_phi) of a view for the frame's observer.
-  void view_units(double mu, double nu, bool meets_ground, float& u_mu, float& u_phi) const;
   // The segment for one direction (unit, sun frame) and length, and its two parts.
   void segment_of(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const;
   void transmittance_of(double mu, double d, bool meets_ground, float transmittance[3]) const;
   // rest and M parts of S(x, y) for the segment's transmittance.
   void inscatter_along(double mu, double nu, double d, bool meets_ground, const float transmittance[3], float parts[6]) const;
-  void read_sky(double mu, double nu, float out[3]) const;
-  void read_segment(double mu, double nu, double length_m, float transmittance[3], float inscatter[3]) const;
   void sky_of(double mu, double nu, float out[3]) const;
 };
 

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
 #include "core/radiative/view_table.h"
+#include "core/sky/precomputed/pixel_lanes.h"
 #include "core/sky/precomputed/precomputed_model.h"
 #include "core/spectral/spectral_data.h"
 
@@ -142,6 +145,46 @@ TEST_F(PrecomputedAccuracy, SegmentsAgainstTheReference) {
   EXPECT_LT(in_all.q(0.5), 0.02);
   EXPECT_LT(in_all.q(0.9), 0.08);
   EXPECT_LT(tr_all.q(0.99), 0.02);
+}
+
+// The per-pixel path gives the same bits four lanes wide and eight lanes wide (this file is
+// compiled with the kernels' options, so Float8 exists where the build has AVX2), on the default
+// tables, over altitudes, suns (twilight included), every view direction with the grazing ones,
+// and lengths from 0 to past the ground sphere.
+TEST_F(PrecomputedAccuracy, FourAndEightLanesGiveTheSameBits) {
+#if !defined(__AVX2__)
+  GTEST_SKIP() << "this build has four lanes only; scripts/check-lane-widths.sh compares the widths across builds";
+#else
+  PrecomputedModel m(AtmosphereParameters{}, settings());
+  int compared = 0;
+  for (double alt : {0.0, 800.0, 12000.0, 59000.0}) {
+    for (double sun : {0.0, 60.0, 89.5, 95.0}) {
+      m.prepare({alt, sun * kDegToRad});
+      ViewBatch b;
+      const double lengths[] = {0.0, 1.0, 350.0, 2e4, 3e5, 2e6, 1e30};
+      for (int i = 0; i < ViewBatch::kCapacity; ++i) {
+        const double theta = i < 200 ? 180.0 * i / 199.0 : 89.0 + 2.0 * (i - 200) / 55.0;
+        const glm::dvec3 v = direction(theta, 47.0 * i);
+        b.push(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), static_cast<float>(lengths[i % 7]));
+      }
+      b.pad();
+      RgbBatch sky4, sky8, t4, t8, s4, s8;
+      precomputed_sky_lanes<Float4>(m.pixel_frame(), b, sky4);
+      precomputed_sky_lanes<Float8>(m.pixel_frame(), b, sky8);
+      precomputed_segment_lanes<Float4>(m.pixel_frame(), b, t4, s4);
+      precomputed_segment_lanes<Float8>(m.pixel_frame(), b, t8, s8);
+      for (int i = 0; i < b.count; ++i) {
+        for (const auto& [four, eight] : {std::pair{&sky4, &sky8}, std::pair{&t4, &t8}, std::pair{&s4, &s8}}) {
+          const Rgb a = four->at(i), c = eight->at(i);
+          ASSERT_TRUE(std::isfinite(a.r) && std::isfinite(a.g) && std::isfinite(a.b)) << alt << " " << sun << " " << i;
+          ASSERT_EQ(std::memcmp(&a, &c, sizeof a), 0) << alt << " " << sun << " lane " << i << ": " << a.r << " vs " << c.r;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 16 * ViewBatch::kCapacity);
+#endif
 }
 
 }  // namespace

@@ -1,0 +1,288 @@
+#include "core/sky/precomputed/pixel_lanes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+
+#include "core/common/fast_angles.h"
+#include "core/common/fast_exp.h"
+#include "core/common/math_constants.h"
+
+namespace skyrender {
+namespace {
+
+// axis_cell (table_lookup.h) on lanes: the node below u on an axis of n nodes and the weight of
+// the one above. max before min: a NaN u gives node 0 (SSE's max returns its second operand).
+template <FloatVector V>
+void axis_cell_lanes(V u, int n, V& i0, V& w) {
+  const V x = min(max(u, V(0.0f)), V(1.0f)) * V(static_cast<float>(n - 1));
+  i0 = min(truncate(x), V(static_cast<float>(n - 2)));
+  w = x - i0;
+}
+
+// cos phi = (nu - mu mu_s) / sqrt((1 - mu^2)(1 - mu_s^2)), the view's azimuth from the sun's, and
+// u_phi = phi / pi (bruneton_mapping.h); 0 where the azimuth is undefined (the zenith, the nadir).
+template <FloatVector V>
+V azimuth_unit(V mu, V nu, V mu_s, V sin_s) {
+  const V sines = sqrt(max(V(0.0f), V(1.0f) - mu * mu)) * sin_s;
+  const V defined = sines > V(1e-12f);
+  const V cos_phi = max(min((nu - mu * mu_s) / select(defined, sines, V(1.0f)), V(1.0f)), V(-1.0f));
+  return fast_acos(select(defined, cos_phi, V(1.0f))) * V(static_cast<float>(1.0 / kPi));
+}
+
+// P_M(nu), Cornette-Shanks.
+template <FloatVector V>
+V mie_phase(const PixelFrame& f, V nu) {
+  const V g(f.phase_g);
+  const V x = V(1.0f) + g * g - V(2.0f) * g * nu;
+  return V(f.phase_k) * (V(1.0f) + nu * nu) / (x * sqrt(x));
+}
+
+// One group of views: unit direction, its cosines and the distance to its ray's end.
+template <FloatVector V>
+struct ViewRay {
+  V mu, nu;
+  V meets;  // mask: the ray meets the ground
+  V d_end;  // m, to the ground or to the top (file comment of pixel_lanes.h)
+  V u_mu;   // the sky slice's view coordinate in the ray's half, [0, 1]
+  V u_phi;
+};
+
+template <FloatVector V>
+ViewRay<V> view_ray(const PixelFrame& f, const ViewBatch& views, int i) {
+  const V x = V::load(views.x + i), y = V::load(views.y + i), z = V::load(views.z + i);
+  const V len = sqrt(x * x + y * y + z * z);
+  const V some = len > V(0.0f);
+  const V inv = V(1.0f) / select(some, len, V(1.0f));
+  ViewRay<V> v;
+  v.mu = select(some, max(min(z * inv, V(1.0f)), V(-1.0f)), V(1.0f));
+  v.nu = select(some, max(min((x * V(f.sin_s) + z * V(f.mu_s)) * inv, V(1.0f)), V(-1.0f)), V(f.mu_s));
+  const V r(f.r_m), mu_h(f.mu_h), zero(0.0f), tiny(1e-30f);
+  v.meets = (v.mu < zero) & (v.mu <= mu_h);
+  const V r_mu = r * v.mu;
+  const V disc_ground = max(zero, (r * r) * ((v.mu - mu_h) * (v.mu + mu_h)));
+  const V d_ground = V(f.rho2_m2) / max(sqrt(disc_ground) - r_mu, tiny);
+  const V root_top = sqrt(r_mu * r_mu + V(f.top_minus_r2_m2));
+  const V d_top = select(v.mu >= zero, V(f.top_minus_r2_m2) / max(r_mu + root_top, tiny), root_top - r_mu);
+  v.d_end = select(v.meets, d_ground, d_top);
+  const V u_ground = (v.d_end - V(f.altitude_m)) * V(f.ground_half_inv);
+  const V u_sky = (v.d_end - V(f.to_top_m)) * V(f.sky_half_inv);
+  v.u_mu = max(min(select(v.meets, u_ground, u_sky), V(1.0f)), zero);
+  v.u_phi = azimuth_unit(v.mu, v.nu, V(f.mu_s), V(f.sin_s));
+  return v;
+}
+
+// The sky slice's cell of a group of views, per lane: node indices and weights.
+template <FloatVector V>
+struct SliceCells {
+  alignas(32) float mu_node[V::kLanes], mu_w[V::kLanes], phi_node[V::kLanes], phi_w[V::kLanes];
+};
+
+template <FloatVector V>
+void slice_cells(const PixelFrame& f, const ViewRay<V>& v, SliceCells<V>& c) {
+  const int half = f.sky_mu / 2;
+  V im, wm, ip, wp;
+  axis_cell_lanes(v.u_mu, half, im, wm);
+  im = im + select(v.meets, V(0.0f), V(static_cast<float>(half)));
+  axis_cell_lanes(v.u_phi, f.sky_phi, ip, wp);
+  im.store(c.mu_node), wm.store(c.mu_w), ip.store(c.phi_node), wp.store(c.phi_w);
+}
+
+// Bilinear read of the slice's nodes at lane `l`: the rest and M parts (6 floats) and, for the
+// sky, the ground part (3 more). Per node the floats are read four at a time, in overlapping
+// groups of four (0-3 and 2-5; 5-8), so that nothing past a node is read; each float gets the
+// operations of the scalar sum out[k] += w v[k], corner (mu, phi) = 00, 01, 10, 11, in that order.
+template <FloatVector V>
+void read_slice(const PixelFrame& f, const SliceCells<V>& c, int l, bool ground, float out[9]) {
+  const int im = static_cast<int>(c.mu_node[l]), ip = static_cast<int>(c.phi_node[l]);
+  const float wm = c.mu_w[l], wp = c.phi_w[l];
+  Float4 a(0.0f), b(0.0f), g(0.0f);
+  for (int corner = 0; corner < 4; ++corner) {
+    const int dm = corner >> 1, dp = corner & 1;
+    const Float4 w((dm ? wm : 1.0f - wm) * (dp ? wp : 1.0f - wp));
+    const float* v = f.sky + 9 * (static_cast<std::size_t>(im + dm) * f.sky_phi + ip + dp);
+    a = a + w * Float4::load(v);
+    b = b + w * Float4::load(v + 2);
+    if (ground) g = g + w * Float4::load(v + 5);
+  }
+  alignas(16) float lo[4], hi[4], gr[4];
+  a.store(lo), b.store(hi), g.store(gr);
+  out[0] = lo[0], out[1] = lo[1], out[2] = hi[0], out[3] = hi[1], out[4] = hi[2], out[5] = hi[3];
+  out[6] = gr[1], out[7] = gr[2], out[8] = gr[3];
+}
+
+// Quadrilinear read of the 4D table of rest and M (TableReader::read's order and operations,
+// acc[k] += w (q[k] (1 - w_mu) + q[k + 6] w_mu) over the 8 corners of (r, mu_s, phi)), four floats
+// at a time as read_slice.
+inline void read_air(const PixelFrame& f, int jr, int js, int jphi, int jmu, float w_r, float w_s, float w_phi, float w_mu,
+                     float out[6]) {
+  const TableAxes& a = f.axes;
+  const Float4 below(1.0f - w_mu), above(w_mu);
+  Float4 lo(0.0f), hi(0.0f);
+  for (int c = 0; c < 8; ++c) {
+    const int dr = c >> 2, ds = (c >> 1) & 1, dn = c & 1;
+    const Float4 w((dr ? w_r : 1.0f - w_r) * (ds ? w_s : 1.0f - w_s) * (dn ? w_phi : 1.0f - w_phi));
+    const float* q = f.air + 6 * ((((static_cast<std::size_t>(jr + dr) * a.mu_s + js + ds) * a.phi + jphi + dn) * a.mu) + jmu);
+    lo = lo + w * (Float4::load(q) * below + Float4::load(q + 6) * above);
+    hi = hi + w * (Float4::load(q + 2) * below + Float4::load(q + 8) * above);
+  }
+  alignas(16) float l4[4], h4[4];
+  lo.store(l4), hi.store(h4);
+  out[0] = l4[0], out[1] = l4[1], out[2] = h4[0], out[3] = h4[1], out[4] = h4[2], out[5] = h4[3];
+}
+
+}  // namespace
+
+// L = max(rest + P_M(nu) M + [ground below the horizon], 0), bilinear in the slice's (u_mu, u_phi).
+template <FloatVector V>
+void precomputed_sky_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch& radiance) {
+  constexpr int L = V::kLanes;
+  for (int i = 0; i < views.padded_count(); i += L) {
+    const ViewRay<V> v = view_ray<V>(f, views, i);
+    SliceCells<V> cells;
+    slice_cells(f, v, cells);
+    alignas(32) float parts[9][L];
+    for (int l = 0; l < L; ++l) {
+      float p[9];
+      read_slice(f, cells, l, true, p);
+      for (int k = 0; k < 9; ++k) parts[k][l] = p[k];
+    }
+    const V phase = mie_phase(f, v.nu);
+    float* out[3] = {radiance.r + i, radiance.g + i, radiance.b + i};
+    for (int k = 0; k < 3; ++k) {
+      const V ground = select(v.meets, V::load(parts[k + 6]), V(0.0f));
+      max(V(0.0f), V::load(parts[k]) + phase * V::load(parts[k + 3]) + ground).store(out[k]);
+    }
+  }
+}
+
+// The segment x -> y = x + d v, d = min(length, d_end):
+//   T from the transmittance table, bilinear in (row of the ray's half, distance: per row linear in
+//     d between its nodes: the optical depth is nearly linear in d there, linear in x = sqrt(d / D)
+//     it was 2.2 times too large at d = d_1 / 5) on the optical depth;
+//   S(x) from the sky slice (rest and M, no ground), S(y) from the 4D table at y, read in x's half;
+//   S(x, y) = max(S(x) - T S(y) with P_M at the pixel's nu, 0). T = 1, S = 0 where d <= 0.
+template <FloatVector V>
+void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) {
+  constexpr int L = V::kLanes;
+  const V zero(0.0f), one(1.0f);
+  const int rows_half = f.rows_per_half, nd = f.distances;
+  const TableAxes& a = f.axes;
+  for (int i = 0; i < views.padded_count(); i += L) {
+    const ViewRay<V> v = view_ray<V>(f, views, i);
+    const V length = V::load(views.length_m + i);
+    const V d_clip = min(v.d_end, length);  // min(a, b) returns b where a is NaN: the length
+    const V valid = (length > zero) & (d_clip > zero);
+    const V d = select(valid, d_clip, zero);
+    SliceCells<V> cells;
+    slice_cells(f, v, cells);
+
+    // The transmittance table's row (quadratic in mu away from the horizon, frame_tables.h).
+    const V mu_h(f.mu_h);
+    const V row_y = select(v.meets, (mu_h - v.mu) / max(V(1e-12f), one + mu_h), (v.mu - mu_h) / max(V(1e-12f), one - mu_h));
+    V row, row_w;
+    axis_cell_lanes(sqrt(max(min(row_y, one), zero)), rows_half, row, row_w);
+    row = row + select(v.meets, zero, V(static_cast<float>(rows_half)));
+
+    // y: its radius, sun cosine, azimuth and view coordinate in x's half (pixel_lanes.h).
+    const V r(f.r_m), Rg(f.ground_m), Rt(f.top_m), H(f.horizon_top_m);
+    const V rho2_y = max(zero, min(d * (d + V(2.0f) * r * v.mu) + V(f.rho2_m2), H * H));
+    const V rho_y = sqrt(rho2_y);
+    const V r_y = sqrt(rho2_y + Rg * Rg);
+    const V mu_y = max(min((r * v.mu + d) / r_y, one), V(-1.0f));
+    const V mu_s_y = max(min((r * V(f.mu_s) + d * v.nu) / r_y, one), V(-1.0f));
+    const V sin_s_y = sqrt(max(zero, one - mu_s_y * mu_s_y));
+    const V d_end_y = max(zero, v.d_end - d);
+    const V alt_y = rho2_y / (r_y + Rg), to_top_y = (H * H - rho2_y) / (Rt + r_y);
+    const V span_ground = rho_y - alt_y, span_sky = rho_y + H - to_top_y;
+    const V u_ground = select(span_ground > zero, (d_end_y - alt_y) / select(span_ground > zero, span_ground, one), zero);
+    const V u_sky = select(span_sky > zero, (d_end_y - to_top_y) / select(span_sky > zero, span_sky, one), zero);
+    const V u_mu_y = max(min(select(v.meets, u_ground, u_sky), one), zero);
+    // u_mu_s: piecewise linear in the sun's zenith angle (bruneton_mapping.h, unit_from_sun_angle).
+    const V theta_y = fast_acos(mu_s_y), knee(static_cast<float>(kSunKnee_rad));
+    const V u_s = select(theta_y < knee, V(static_cast<float>(kSunKneeUnit / kSunKnee_rad)) * theta_y,
+                         V(static_cast<float>(kSunKneeUnit)) +
+                             V(static_cast<float>(1.0 - kSunKneeUnit)) * (theta_y - knee) / V(f.theta_s_max_rad - static_cast<float>(kSunKnee_rad)));
+    V ir, wr, is, ws, iphi, wphi, imu, wmu;
+    axis_cell_lanes(rho_y / H, a.r, ir, wr);
+    axis_cell_lanes(u_s, a.mu_s, is, ws);
+    axis_cell_lanes(azimuth_unit(mu_y, v.nu, mu_s_y, sin_s_y), a.phi, iphi, wphi);
+    axis_cell_lanes(u_mu_y, a.mu / 2, imu, wmu);
+    imu = imu + select(v.meets, zero, V(static_cast<float>(a.mu / 2)));
+    alignas(32) float c_ir[L], c_wr[L], c_is[L], c_ws[L], c_iphi[L], c_wphi[L], c_imu[L], c_wmu[L], c_row[L], c_row_w[L], c_d[L];
+    ir.store(c_ir), wr.store(c_wr), is.store(c_is), ws.store(c_ws), iphi.store(c_iphi), wphi.store(c_wphi);
+    imu.store(c_imu), wmu.store(c_wmu), row.store(c_row), row_w.store(c_row_w), d.store(c_d);
+
+    // The transmittance table's distance axis in the two rows: per row its length D (m), the node
+    // below d and the weight, linear in d between the nodes d_j = D (j / (n - 1))^2 (the optical
+    // depth is nearly linear in d there; linear in x = sqrt(d / D) it was 2.2 times too large at
+    // d = d_1 / 5).
+    alignas(32) float c_j[2][L], c_wj[2][L];
+    for (int dm = 0; dm < 2; ++dm) {
+      alignas(32) float lengths[L];
+      for (int l = 0; l < L; ++l) lengths[l] = f.row_length_m[static_cast<int>(c_row[l]) + dm];
+      const V D = V::load(lengths), dc = min(d, D), positive = D > zero;
+      const V x = select(positive, sqrt(dc / select(positive, D, one)), zero);
+      V j, wj;
+      axis_cell_lanes(x, nd, j, wj);
+      const V n1(static_cast<float>(nd - 1));
+      const V xj = j / n1, xj1 = (j + one) / n1;
+      const V dj = D * xj * xj, dj1 = D * xj1 * xj1;
+      const V rising = dj1 > dj;
+      wj = select(rising, max(min((dc - dj) / select(rising, dj1 - dj, one), one), zero), zero);
+      j.store(c_j[dm]), wj.store(c_wj[dm]);
+    }
+
+    alignas(32) float depth[3][L], sx[6][L], sy[6][L];
+    for (int l = 0; l < L; ++l) {
+      // Optical depth: the two rows' nodes, four floats at a time (the fourth, the next node's, is
+      // not used; the table has padding after its last node).
+      Float4 tau(0.0f);
+      const int row0 = static_cast<int>(c_row[l]);
+      for (int dm = 0; dm < 2; ++dm) {
+        const float w = dm ? c_row_w[l] : 1.0f - c_row_w[l];
+        const float* t = f.depth + 3 * (static_cast<std::size_t>(row0 + dm) * nd + static_cast<int>(c_j[dm][l]));
+        tau = tau + Float4(w) * (Float4::load(t) * Float4(1.0f - c_wj[dm][l]) + Float4::load(t + 3) * Float4(c_wj[dm][l]));
+      }
+      alignas(16) float tau4[4];
+      tau.store(tau4);
+      for (int k = 0; k < 3; ++k) depth[k][l] = tau4[k];
+      // S(x): rest and M of the slice.
+      float p[9];
+      read_slice(f, cells, l, false, p);
+      for (int k = 0; k < 6; ++k) sx[k][l] = p[k];
+      // S(y): the 4D table, quadrilinear (TableReader::read's order).
+      const int jr = static_cast<int>(c_ir[l]), js = static_cast<int>(c_is[l]), jphi = static_cast<int>(c_iphi[l]),
+                jmu = static_cast<int>(c_imu[l]);
+      float acc[6];
+      read_air(f, jr, js, jphi, jmu, c_wr[l], c_ws[l], c_wphi[l], c_wmu[l], acc);
+      for (int k = 0; k < 6; ++k) sy[k][l] = acc[k];
+    }
+
+    const V phase = mie_phase(f, v.nu);
+    float* t_out[3] = {transmittance.r + i, transmittance.g + i, transmittance.b + i};
+    float* s_out[3] = {inscatter.r + i, inscatter.g + i, inscatter.b + i};
+    for (int k = 0; k < 3; ++k) {
+      const V t = min(fast_exp(-V::load(depth[k])), one);
+      const V s = max(zero, V::load(sx[k]) - t * V::load(sy[k]) + phase * (V::load(sx[k + 3]) - t * V::load(sy[k + 3])));
+      select(valid, t, one).store(t_out[k]);
+      select(valid, s, zero).store(s_out[k]);
+    }
+  }
+}
+
+void precomputed_sky_batch(const PixelFrame& f, const ViewBatch& views, RgbBatch& radiance) {
+  precomputed_sky_lanes<FloatV>(f, views, radiance);
+}
+void precomputed_segment_batch(const PixelFrame& f, const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) {
+  precomputed_segment_lanes<FloatV>(f, views, transmittance, inscatter);
+}
+
+template void precomputed_sky_lanes<Float4>(const PixelFrame&, const ViewBatch&, RgbBatch&);
+template void precomputed_segment_lanes<Float4>(const PixelFrame&, const ViewBatch&, RgbBatch&, RgbBatch&);
+#if defined(__AVX2__)
+template void precomputed_sky_lanes<Float8>(const PixelFrame&, const ViewBatch&, RgbBatch&);
+template void precomputed_segment_lanes<Float8>(const PixelFrame&, const ViewBatch&, RgbBatch&, RgbBatch&);
+#endif
+
+}  // namespace skyrender
