@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 #include "core/common/fast_angles.h"
 #include "core/common/fast_exp.h"
@@ -111,24 +114,49 @@ void read_slice(const PixelFrame& f, const SliceCells<V>& c, int l, bool ground,
   out[6] = gr[1], out[7] = gr[2], out[8] = gr[3];
 }
 
-// Quadrilinear read of the 4D table of rest and M (TableReader::read's order and operations,
-// acc[k] += w (q[k] (1 - w_mu) + q[k + 6] w_mu) over the 8 corners of (r, mu_s, phi)), four floats
-// at a time as read_slice.
-inline void read_air(const PixelFrame& f, int jr, int js, int jphi, int jmu, float w_r, float w_s, float w_phi, float w_mu,
-                     float out[6]) {
-  const TableAxes& a = f.axes;
+// The weights of the 8 corners of a cell of (r, mu_s, phi), r slowest, on lanes:
+// w_c = ((r or 1 - r) (s or 1 - s)) (phi or 1 - phi) (TableReader::read's products, in its order).
+template <FloatVector V>
+void corner_weights(V w_r, V w_s, V w_phi, float out[8][V::kLanes]) {
+  const V one(1.0f);
+  const V rs[4] = {(one - w_r) * (one - w_s), (one - w_r) * w_s, w_r * (one - w_s), w_r * w_s};
+  for (int c = 0; c < 8; ++c) (rs[c >> 1] * ((c & 1) ? w_phi : one - w_phi)).store(out[c]);
+}
+
+// Quadrilinear read of the 4D table of rest and M at lane `l` (TableReader::read's operations,
+// acc[k] += w_c (q[k] (1 - w_mu) + q[k + 6] w_mu) over the 8 corners in order): `node` is the
+// first float of the cell's lowest corner, f.air_corner the other corners' offsets. With AVX2 one
+// corner's two mu nodes (12 floats) are two eight-float loads, q[0-7] and q[4-11] moved down by two
+// lanes; without, four overlapping four-float loads as read_slice. Either way each float gets the
+// same operations, so the bits do not depend on the build.
+template <FloatVector V>
+void read_air(const PixelFrame& f, std::size_t node, const float (&w)[8][V::kLanes], int l, float w_mu, float out[6]) {
+  const float* base = f.air + node;
+#if defined(__AVX2__)
+  const Float8 below(1.0f - w_mu), above(w_mu);
+  const __m256i down_two = _mm256_setr_epi32(2, 3, 4, 5, 6, 7, 7, 7);
+  Float8 acc(0.0f);
+#pragma GCC unroll 8
+  for (int c = 0; c < 8; ++c) {
+    const float* q = base + f.air_corner[c];
+    const Float8 upper(_mm256_permutevar8x32_ps(_mm256_loadu_ps(q + 4), down_two));
+    acc = acc + Float8(w[c][l]) * (Float8::load(q) * below + upper * above);
+  }
+  alignas(32) float a8[8];
+  acc.store(a8);
+  for (int k = 0; k < 6; ++k) out[k] = a8[k];
+#else
   const Float4 below(1.0f - w_mu), above(w_mu);
   Float4 lo(0.0f), hi(0.0f);
   for (int c = 0; c < 8; ++c) {
-    const int dr = c >> 2, ds = (c >> 1) & 1, dn = c & 1;
-    const Float4 w((dr ? w_r : 1.0f - w_r) * (ds ? w_s : 1.0f - w_s) * (dn ? w_phi : 1.0f - w_phi));
-    const float* q = f.air + 6 * ((((static_cast<std::size_t>(jr + dr) * a.mu_s + js + ds) * a.phi + jphi + dn) * a.mu) + jmu);
-    lo = lo + w * (Float4::load(q) * below + Float4::load(q + 6) * above);
-    hi = hi + w * (Float4::load(q + 2) * below + Float4::load(q + 8) * above);
+    const float* q = base + f.air_corner[c];
+    lo = lo + Float4(w[c][l]) * (Float4::load(q) * below + Float4::load(q + 6) * above);
+    hi = hi + Float4(w[c][l]) * (Float4::load(q + 2) * below + Float4::load(q + 8) * above);
   }
   alignas(16) float l4[4], h4[4];
   lo.store(l4), hi.store(h4);
   out[0] = l4[0], out[1] = l4[1], out[2] = h4[0], out[3] = h4[1], out[4] = h4[2], out[5] = h4[3];
+#endif
 }
 
 }  // namespace
@@ -209,9 +237,10 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
     axis_cell_lanes(azimuth_unit(mu_y, v.nu, mu_s_y, sin_s_y), a.phi, iphi, wphi);
     axis_cell_lanes(u_mu_y, a.mu / 2, imu, wmu);
     imu = imu + select(v.meets, zero, V(static_cast<float>(a.mu / 2)));
-    alignas(32) float c_ir[L], c_wr[L], c_is[L], c_ws[L], c_iphi[L], c_wphi[L], c_imu[L], c_wmu[L], c_row[L], c_row_w[L], c_d[L];
-    ir.store(c_ir), wr.store(c_wr), is.store(c_is), ws.store(c_ws), iphi.store(c_iphi), wphi.store(c_wphi);
-    imu.store(c_imu), wmu.store(c_wmu), row.store(c_row), row_w.store(c_row_w), d.store(c_d);
+    alignas(32) float c_ir[L], c_is[L], c_iphi[L], c_imu[L], c_wmu[L], c_row[L], c_row_w[L], c_d[L], c_w[8][L];
+    ir.store(c_ir), is.store(c_is), iphi.store(c_iphi), imu.store(c_imu), wmu.store(c_wmu);
+    row.store(c_row), row_w.store(c_row_w), d.store(c_d);
+    corner_weights(wr, ws, wphi, c_w);
 
     // The transmittance table's distance axis in the two rows: per row its length D (m), the node
     // below d and the weight, linear in d between the nodes d_j = D (j / (n - 1))^2 (the optical
@@ -252,10 +281,11 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
       read_slice(f, cells, l, false, p);
       for (int k = 0; k < 6; ++k) sx[k][l] = p[k];
       // S(y): the 4D table, quadrilinear (TableReader::read's order).
-      const int jr = static_cast<int>(c_ir[l]), js = static_cast<int>(c_is[l]), jphi = static_cast<int>(c_iphi[l]),
-                jmu = static_cast<int>(c_imu[l]);
+      // (int first: a float -> size_t conversion is a branch on the sign bit.)
+      const std::size_t node = 6 * ((((static_cast<std::size_t>(static_cast<int>(c_ir[l])) * a.mu_s + static_cast<int>(c_is[l])) * a.phi +
+                                     static_cast<int>(c_iphi[l])) * a.mu) + static_cast<int>(c_imu[l]));
       float acc[6];
-      read_air(f, jr, js, jphi, jmu, c_wr[l], c_ws[l], c_wphi[l], c_wmu[l], acc);
+      read_air<V>(f, node, c_w, l, c_wmu[l], acc);
       for (int k = 0; k < 6; ++k) sy[k][l] = acc[k];
     }
 

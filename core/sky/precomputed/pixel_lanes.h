@@ -17,6 +17,8 @@
 // (r^2 - R_g^2 straight in float loses 2.4e6 m^2 at the ground, kilometres of horizon distance.)
 // The table reads themselves are scalar per lane (a gather of 6-9 floats per node), in a fixed
 // order, so that a lane's bits do not depend on the lane width (tested: Float4 against Float8).
+#include <cstddef>
+
 #include "core/common/float_lanes.h"
 #include "core/sky/atmosphere_model.h"
 #include "core/sky/precomputed/table_lookup.h"
@@ -50,6 +52,7 @@ struct PixelFrame {
   // The 4D table of rest and M (6 floats a node).
   const float* air;
   TableAxes axes;
+  std::size_t air_corner[8];  // offsets (floats) of a cell's 8 corners (r, mu_s, phi; r slowest)
 };
 
 // Sky radiance of views [0, padded_count) (atmosphere_model.h: sky_radiance).

@@ -308,6 +308,8 @@ void PrecomputedModel::build_pixel_frame() {
   p.rows_per_half = frame_.sizes.rows_per_half, p.distances = frame_.sizes.distances;
   p.air = tables_->air.data();
   p.axes = main_axes(tables_->sizes);
+  const std::size_t step_phi = 6 * static_cast<std::size_t>(p.axes.mu), step_s = step_phi * p.axes.phi, step_r = step_s * p.axes.mu_s;
+  for (int c = 0; c < 8; ++c) p.air_corner[c] = ((c & 4) ? step_r : 0) + ((c & 2) ? step_s : 0) + ((c & 1) ? step_phi : 0);
 }
 
 static glm::dvec3 unit(const glm::dvec3& v) {
