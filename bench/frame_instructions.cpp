@@ -38,6 +38,9 @@ int main(int argc, char** argv) {
   sr::FrameSetup setup = sr::make_frame_setup(flight.pose(0.0), scene.camera.vertical_fov_deg, flight.sun(0.0));
   sr::FrameRenderer renderer(width, height, &terrain, tracer.get(), lighting, scene.terrain.shadows, sr::Rgb(0.1f));
   sr::FrameImage image;
+  // The model's set-up (its tables read or built, the first frame's prepare) before the counted
+  // frames: render() then finds the conditions prepared and counts the per-frame work alone.
+  model->prepare(setup.conditions);
   double checksum = 0;
   for (int i = 0; i < frames; ++i) {
     renderer.render(setup, *model, image);

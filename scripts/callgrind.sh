@@ -2,7 +2,7 @@
 # Instruction counts of the per-frame kernels with valgrind's callgrind: stable on a noisy machine
 # where times are not. For each model, the instructions executed inside FrameRenderer::render
 # (ray cast + shade, one thread) for FRAMES frames of configs/bench/frame.yaml at WxH, and their
-# ratio to `none`. The counts include the first frame's per-frame set-up (prepare); later frames reuse it.
+# ratio to `none`. The model's set-up (tables, the frame's prepare) runs before the counted frames.
 #   scripts/callgrind.sh [FRAMES=2] [W=320] [H=180] [MODELS...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
