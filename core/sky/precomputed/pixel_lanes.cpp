@@ -185,9 +185,7 @@ void precomputed_sky_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch
 }
 
 // The segment x -> y = x + d v, d = min(length, d_end):
-//   T from the transmittance table, bilinear in (row of the ray's half, distance: per row linear in
-//     d between its nodes: the optical depth is nearly linear in d there, linear in x = sqrt(d / D)
-//     it was 2.2 times too large at d = d_1 / 5) on the optical depth;
+//   T = exp(-tau), tau from the transmittance table, bilinear in (row of the ray's half, distance);
 //   S(x) from the sky slice (rest and M, no ground), S(y) from the 4D table at y, read in x's half;
 //   S(x, y) = max(S(x) - T S(y) with P_M at the pixel's nu, 0). T = 1, S = 0 where d <= 0.
 template <FloatVector V>
