@@ -123,39 +123,45 @@ void corner_weights(V w_r, V w_s, V w_phi, float out[8][V::kLanes]) {
   for (int c = 0; c < 8; ++c) (rs[c >> 1] * ((c & 1) ? w_phi : one - w_phi)).store(out[c]);
 }
 
-// Quadrilinear read of the 4D table of rest and M at lane `l` (TableReader::read's operations,
-// acc[k] += w_c (q[k] (1 - w_mu) + q[k + 6] w_mu) over the 8 corners in order): `node` is the
-// first float of the cell's lowest corner, f.air_corner the other corners' offsets. With AVX2 one
-// corner's two mu nodes (12 floats) are two eight-float loads, q[0-7] and q[4-11] moved down by two
-// lanes; without, four overlapping four-float loads as read_slice. Either way each float gets the
-// same operations, so the bits do not depend on the build.
+// Quadrilinear read of the 4D table of rest and M at lane `l`: the two mu nodes of the cell summed
+// over the 8 corners of (r, mu_s, phi) first, then blended,
+//   out[k] = (sum_c w_c q_c[k]) (1 - w_mu) + (sum_c w_c q_c[k + 6]) w_mu,
+// the corners in order from a sum of 0; `node` is the first float of the cell's lowest corner,
+// f.air_corner the other corners' offsets. With AVX2 a corner is two eight-float loads, q[0-7] and
+// q[4-11] (its upper node in lanes 2-7, moved down once at the end); without, four four-float loads
+// q[0-3], q[2-5], q[6-9], q[8-11]. Each float gets the same operations either way, so the bits do
+// not depend on the build.
 template <FloatVector V>
 void read_air(const PixelFrame& f, std::size_t node, const float (&w)[8][V::kLanes], int l, float w_mu, float out[6]) {
   const float* base = f.air + node;
 #if defined(__AVX2__)
-  const Float8 below(1.0f - w_mu), above(w_mu);
-  const __m256i down_two = _mm256_setr_epi32(2, 3, 4, 5, 6, 7, 7, 7);
-  Float8 acc(0.0f);
+  Float8 lower(0.0f), upper(0.0f);
 #pragma GCC unroll 8
   for (int c = 0; c < 8; ++c) {
     const float* q = base + f.air_corner[c];
-    const Float8 upper(_mm256_permutevar8x32_ps(_mm256_loadu_ps(q + 4), down_two));
-    acc = acc + Float8(w[c][l]) * (Float8::load(q) * below + upper * above);
+    const Float8 wc(w[c][l]);
+    lower = lower + wc * Float8::load(q);
+    upper = upper + wc * Float8::load(q + 4);
   }
+  const Float8 upper_down(_mm256_permutevar8x32_ps(upper.v, _mm256_setr_epi32(2, 3, 4, 5, 6, 7, 7, 7)));
   alignas(32) float a8[8];
-  acc.store(a8);
+  (lower * Float8(1.0f - w_mu) + upper_down * Float8(w_mu)).store(a8);
   for (int k = 0; k < 6; ++k) out[k] = a8[k];
 #else
-  const Float4 below(1.0f - w_mu), above(w_mu);
-  Float4 lo(0.0f), hi(0.0f);
+  Float4 lo0(0.0f), lo2(0.0f), hi0(0.0f), hi2(0.0f);
   for (int c = 0; c < 8; ++c) {
     const float* q = base + f.air_corner[c];
-    lo = lo + Float4(w[c][l]) * (Float4::load(q) * below + Float4::load(q + 6) * above);
-    hi = hi + Float4(w[c][l]) * (Float4::load(q + 2) * below + Float4::load(q + 8) * above);
+    const Float4 wc(w[c][l]);
+    lo0 = lo0 + wc * Float4::load(q);
+    lo2 = lo2 + wc * Float4::load(q + 2);
+    hi0 = hi0 + wc * Float4::load(q + 6);
+    hi2 = hi2 + wc * Float4::load(q + 8);
   }
-  alignas(16) float l4[4], h4[4];
-  lo.store(l4), hi.store(h4);
-  out[0] = l4[0], out[1] = l4[1], out[2] = h4[0], out[3] = h4[1], out[4] = h4[2], out[5] = h4[3];
+  const Float4 below(1.0f - w_mu), above(w_mu);
+  alignas(16) float a4[4], b4[4];
+  (lo0 * below + hi0 * above).store(a4);
+  (lo2 * below + hi2 * above).store(b4);
+  out[0] = a4[0], out[1] = a4[1], out[2] = b4[0], out[3] = b4[1], out[4] = b4[2], out[5] = b4[3];
 #endif
 }
 
