@@ -75,7 +75,7 @@ void PrecomputedModel::load_or_build() {
   if (!file.empty()) lock.emplace(file);
   if (!file.empty() && std::filesystem::exists(file)) {
     try {
-      PrecomputedTables t = PrecomputedTables::deserialize(read_file(file), key, file.string());
+      PrecomputedTables t = PrecomputedTables::read(file, key);
       if (t.air.size() == 2 * want_main && t.ground.size() == want_main) {
         t.sizes = s;
         t.radii = {atm_.ground_radius_m(), atm_.top_radius_m()};

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include <tbb/parallel_for.h>
 
@@ -156,30 +158,37 @@ std::string PrecomputedTables::serialize(const std::string& key) const {
   return s;
 }
 
-PrecomputedTables PrecomputedTables::deserialize(const std::string& bytes, const std::string& key, const std::string& origin) {
-  std::size_t at = 0;
+PrecomputedTables PrecomputedTables::read(const std::filesystem::path& file, const std::string& key) {
+  const std::string origin = file.string();
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(origin.c_str(), "rb"), &std::fclose);
+  if (!f) throw InputError(origin + ": cannot open precomputed tables");
   auto take = [&](void* p, std::size_t n) {
-    if (bytes.size() - at < n || at > bytes.size()) throw InputError(origin + ": truncated precomputed tables");
-    std::memcpy(p, bytes.data() + at, n);
-    at += n;
+    if (std::fread(p, 1, n, f.get()) != n) throw InputError(origin + ": truncated precomputed tables");
   };
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) throw InputError(origin + ": cannot read precomputed tables");
   char magic[8];
   take(magic, sizeof magic);
   if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw InputError(origin + ": not precomputed tables");
   std::uint64_t key_size = 0;
   take(&key_size, sizeof key_size);
-  if (key_size != key.size() || bytes.size() - at < key_size || bytes.compare(at, key_size, key) != 0)
-    throw InputError(origin + ": precomputed tables of other inputs");
-  at += key_size;
+  if (key_size != key.size()) throw InputError(origin + ": precomputed tables of other inputs");
+  std::string stored(key_size, '\0');
+  take(stored.data(), key_size);
+  if (stored != key) throw InputError(origin + ": precomputed tables of other inputs");
+  std::uintmax_t at = sizeof magic + sizeof key_size + key_size;
   PrecomputedTables t;
   for (std::vector<float>* v : {&t.air, &t.ground}) {
     std::uint64_t n = 0;
     take(&n, sizeof n);
-    if (n > (bytes.size() - at) / sizeof(float)) throw InputError(origin + ": truncated precomputed tables");
+    at += sizeof n;
+    if (n > (size - at) / sizeof(float)) throw InputError(origin + ": truncated precomputed tables");
     v->resize(n);
     take(v->data(), n * sizeof(float));
+    at += n * sizeof(float);
   }
-  if (at != bytes.size()) throw InputError(origin + ": trailing bytes after the precomputed tables");
+  if (at != size) throw InputError(origin + ": trailing bytes after the precomputed tables");
   return t;
 }
 

@@ -21,6 +21,7 @@
 // Transmittance is not tabulated here: the atmosphere's own table of optical columns to the top
 // (core/atmosphere/optical_column_table.h) gives it exactly additively (precomputed_model.cpp).
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -49,8 +50,10 @@ struct PrecomputedTables {
 
   std::size_t bytes() const { return (air.size() + ground.size()) * sizeof(float); }
   std::string serialize(const std::string& key) const;
-  // Throws InputError (naming `origin`) when the bytes are not tables of this key.
-  static PrecomputedTables deserialize(const std::string& bytes, const std::string& key, const std::string& origin);
+  // The tables of a file written from serialize(), read straight into their vectors (75 MB: no
+  // copy of the file's bytes on the way). Throws InputError (naming the file) when it is not
+  // tables of this key, is truncated or has trailing bytes.
+  static PrecomputedTables read(const std::filesystem::path& file, const std::string& key);
 };
 
 // Builds the tables from the solver (in parallel over nodes, each node independent: the same bits

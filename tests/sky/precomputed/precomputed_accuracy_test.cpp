@@ -54,7 +54,7 @@ class PrecomputedAccuracy : public ::testing::Test {
     SolverSettings ss;
     ss.cache_dir = SKYRENDER_TEST_TABLE_CACHE_DIR;
     solver_ = new ReferenceSolver(Atmosphere(AtmosphereParameters{}), ss);
-    std::printf("tables %.1f MB, built or loaded in %.1f s (%s)\n", model_->tables().bytes() / 1e6, model_->build_seconds(),
+    std::printf("tables %.1f MB, built or loaded in %.3f s (%s)\n", model_->tables().bytes() / 1e6, model_->build_seconds(),
                 model_->loaded_from_cache() ? "cache" : "built");
   }
   static void TearDownTestSuite() {

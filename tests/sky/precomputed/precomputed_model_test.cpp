@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -75,6 +77,41 @@ TEST(PrecomputedModel, CachedTablesAndNothingPerFrame) {
   EXPECT_EQ(b.rebuild_count(), 1u);
   EXPECT_TRUE(b.prepare({2100.0, 0.7}));
   EXPECT_EQ(b.rebuild_count(), 2u);
+}
+
+// The cache file reads back bit for bit, and a file that is not tables of this key (another key,
+// truncated, trailing bytes, not tables at all) is refused with the file's name, never half read.
+TEST(PrecomputedModel, CacheFileReadsBackOrIsRefused) {
+  PrecomputedModel m(AtmosphereParameters{}, coarse());
+  m.prepare({1000.0, 0.5});
+  const std::string key = m.table_key();
+  const std::string bytes = m.tables().serialize(key);
+  const std::filesystem::path dir = std::filesystem::path(SKYRENDER_TEST_TABLE_CACHE_DIR) / "read-test";
+  std::filesystem::create_directories(dir);
+  const auto write = [&](const std::string& name, const std::string& content) {
+    const std::filesystem::path p = dir / name;
+    std::ofstream(p, std::ios::binary) << content;
+    return p;
+  };
+  const PrecomputedTables back = PrecomputedTables::read(write("whole.bin", bytes), key);
+  EXPECT_EQ(back.air, m.tables().air);
+  EXPECT_EQ(back.ground, m.tables().ground);
+  const auto refused = [&](const std::filesystem::path& p, const std::string& k, const char* why) {
+    try {
+      PrecomputedTables::read(p, k);
+      ADD_FAILURE() << p << ": read, expected " << why;
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(p.string()), std::string::npos) << what;
+      EXPECT_NE(what.find(why), std::string::npos) << what;
+    }
+  };
+  refused(write("truncated.bin", bytes.substr(0, bytes.size() - 5)), key, "truncated");
+  refused(write("trailing.bin", bytes + "x"), key, "trailing bytes");
+  refused(write("other.bin", bytes), key + " ", "other inputs");
+  refused(write("not.bin", "not tables at all"), key, "not precomputed tables");
+  refused(dir / "missing.bin", key, "cannot open");
+  std::filesystem::remove_all(dir);
 }
 
 // The batch forms give the per-direction answers (the same float code per lane) exactly.
