@@ -4,13 +4,14 @@
 # frame that changed, so that a change of look is a reviewed commit:
 #   scripts/update_goldens.sh [path/to/skyrender]        (default: build/skyrender)
 #   MODELS="thesis" scripts/update_goldens.sh ...         (only these models)
-# Models: the contract's (docs/spec/cli.md); a model this build cannot make (the thesis model without its
+# Models: every model of the executable's registry (its --help; docs/spec/cli.md); a model this build cannot make (the thesis model without its
 # shipped LUT) is recorded as refused with its message, and the golden test checks it still is.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 bin="${1:-$root/build/skyrender}"
 [[ -x "$bin" ]] || { echo "update_goldens.sh: no executable $bin (build first, or pass its path)" >&2; exit 2; }
-read -r -a models <<<"${MODELS:-reference thesis hoffman-preetham nielsen preetham hosek-wilkie cie-clear cie-overcast none}"
+# Default: every model of the executable's registry, as its --help lists them (the one list).
+read -r -a models <<<"${MODELS:-$("$bin" --help | awk '/^Models/ { listing = 1; next } /^$/ { listing = 0 } listing { print $1 }' | tr '\n' ' ')}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 export XDG_CACHE_HOME="$work/cache"   # fresh tables: the goldens do not depend on a stale cache
