@@ -11,7 +11,6 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
-#include "core/common/fast_angles.h"
 #include "core/common/file_lock.h"
 #include "core/common/fnv1a.h"
 #include "core/common/math_constants.h"
@@ -19,7 +18,6 @@
 #include "core/radiative/table_cache.h"
 #include "core/radiative/float_spectrum.h"
 #include "core/spectral/spectral_data.h"
-#include "core/sky/precomputed/pixel_lanes.h"
 
 namespace skyrender {
 namespace {

@@ -36,8 +36,6 @@ inline void axis_cell(float u, int n, int& i0, float& w) {
 }
 
 // C floats per node (3: Rgb; 6: two Rgb values read together).
-inline double exact_acos(double x) { return std::acos(x); }
-
 template <int C>
 class TableReader {
  public:
@@ -47,10 +45,8 @@ class TableReader {
 
   // The interpolated values at the ray (r, mu, mu_s, nu), read in the half of `meets_ground`.
   // The coordinates in double (r^2 - R_g^2 loses 2.4e6 m^2 in float at the ground, i.e. kilometres
-  // of horizon distance), the values and weights in float.
-  // Acos: std::acos where the tables are built, fast_acos (2e-8 rad, core/common/fast_angles.h)
-  // per pixel.
-  template <double (*Acos)(double) = exact_acos>
+  // of horizon distance), the values and weights in float. (The per-pixel path has its own float
+  // form of this read: pixel_lanes.h.)
   void read(double r, double mu, double mu_s, double nu, bool meets_ground, float out[C]) const {
     int ir, is, inu, imu;
     float wr, ws, wnu, wmu;
@@ -58,8 +54,8 @@ class TableReader {
     const double sines = std::sqrt(std::max(0.0, (1.0 - mu * mu) * (1.0 - mu_s * mu_s)));
     const double cos_phi = sines > 1e-12 ? std::clamp((nu - mu * mu_s) / sines, -1.0, 1.0) : 1.0;
     axis_cell(static_cast<float>(unit_from_radius(r, Rg_, H_)), a_.r, ir, wr);
-    axis_cell(static_cast<float>(unit_from_sun_angle(Acos(std::clamp(mu_s, -1.0, 1.0)), theta_s_max_)), a_.mu_s, is, ws);
-    axis_cell(static_cast<float>(Acos(cos_phi) * (1.0 / kPi)), a_.phi, inu, wnu);
+    axis_cell(static_cast<float>(unit_from_sun_angle(std::acos(std::clamp(mu_s, -1.0, 1.0)), theta_s_max_)), a_.mu_s, is, ws);
+    axis_cell(static_cast<float>(std::acos(cos_phi) * (1.0 / kPi)), a_.phi, inu, wnu);
     const int half = a_.mu / 2;
     axis_cell(static_cast<float>(unit_from_view_cosine(r, mu, meets_ground, Rg_, Rt_, H_)), half, imu, wmu);
     if (!meets_ground) imu += half;
