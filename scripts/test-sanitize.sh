@@ -33,7 +33,9 @@ built=$(date +%s)
 release_cache="$root/build/tests/model-cache"
 if [[ -d "$release_cache" ]]; then
   mkdir -p "$build/tests/model-cache"
-  cp -a "$release_cache/." "$build/tests/model-cache/"
+  # Hard links where the file system allows (the tables are written atomically, by rename: a
+  # table written here replaces the link, never the Release suite's file), a copy otherwise.
+  cp -alf "$release_cache/." "$build/tests/model-cache/" 2>/dev/null || cp -a "$release_cache/." "$build/tests/model-cache/"
 fi
 # detect_leaks: the tests own every allocation; halt_on_error: a report fails the test.
 # Suppressed: OIIO 2.4's PNG reader leaks the 31-byte error string of ImageInput::geterror when

@@ -18,9 +18,12 @@ include(GoogleTest)
 
 # skyrender_add_gtest(NAME SOURCES a.cpp b.cpp LIBS sr_x sr_y [DEFINITIONS X=1] [LABELS slow] [TIMEOUT s]
 #                     [COST s])
-# COST: about how long each of its tests runs (seconds, the 2.6 GHz CI machine). ctest -j starts
-# the costliest first; without it a clean build's ctest starts them in order, and a long test that
-# starts last runs alone on the last minutes.
+# COST: about how long the longest of its tests runs (seconds, under ctest -j2 on the 2-core 2.6 GHz
+# machines of docs/performance.md). ctest -j starts the costliest first; without it a clean build's
+# ctest starts them in order, and a long test that starts last runs alone on the last minutes.
+# TIMEOUT: 600 s, or five times COST where that is more, so that a CPU 3.3 times slower (the 2.0 GHz
+# Xeon of docs/performance.md) with the other ctest job beside it still passes: a timeout is there
+# to stop a hung test, not to measure speed.
 function(skyrender_add_gtest name)
   cmake_parse_arguments(ARG "" "TIMEOUT;COST" "SOURCES;LIBS;LABELS;DEFINITIONS" ${ARGN})
   # The sanitizer build (scripts/test-sanitize.sh) neither builds nor runs the Release build's
@@ -39,6 +42,12 @@ function(skyrender_add_gtest name)
                                              SKYRENDER_BINARY="$<TARGET_FILE:skyrender>" ${ARG_DEFINITIONS})
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
+  endif()
+  if(ARG_COST)
+    math(EXPR _cost_bound "${ARG_COST} * 5")
+    if(_cost_bound GREATER ARG_TIMEOUT)
+      set(ARG_TIMEOUT ${_cost_bound})
+    endif()
   endif()
   # Sanitized code runs 5-10 times slower (the reference solver's tables most of all): the same
   # tests get three times the time, so that a loaded CI machine does not turn a pass into a

@@ -25,9 +25,9 @@ add_dependencies(bad_input_tests skyrender)
 
 skyrender_add_gtest(hard_cases_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky
                     DEFINITIONS SKYRENDER_HARD_CASES_SLOW=0)
-# precomputed builds its tables for the grid's three turbidities: 522 s on the shared 2-core machine.
+# The table models build their tables for the grid's two turbidities (~180 s of one core each).
 skyrender_add_gtest(hard_cases_slow_tests SOURCES hard_cases_test.cpp LIBS sr_pipeline_test_support sr_sky LABELS slow
-                    DEFINITIONS SKYRENDER_HARD_CASES_SLOW=1 TIMEOUT 1500 COST 130)
+                    DEFINITIONS SKYRENDER_HARD_CASES_SLOW=1 TIMEOUT 1500 COST 180)
 
 # EXR AOV layers (--aovs): the executable's files against a FrameRenderer's ray cast of the frame.
 skyrender_add_gtest(aov_tests SOURCES aov_test.cpp LIBS sr_pipeline_test_support sr_render OpenImageIO::OpenImageIO)

@@ -38,7 +38,9 @@ TEST(ReferenceSolverConvergence, RefinedTablesChangeRadianceBelowHalfAPercent) {
   AtmosphereParameters p;
   p.turbidity = 3.0;
   const Atmosphere a(p);
-  const ReferenceSolver base(a, SolverSettings{});
+  SolverSettings shared;
+  shared.cache_dir = SKYRENDER_TEST_TABLE_DIR;  // the default tables: the suite's shared ones
+  const ReferenceSolver base(a, shared);
   SolverSettings fine;
   TableSizes n;
   n.r *= 2;

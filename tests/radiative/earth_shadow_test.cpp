@@ -34,7 +34,9 @@ struct View {
 
 TEST(EarthShadow, ReferenceAgreesWithTheMonteCarloThroughTheShadow) {
   AtmosphereParameters p;  // the reference atmosphere, T = 3
-  const ReferenceSolver solver(Atmosphere(p), SolverSettings{});
+  SolverSettings settings;
+  settings.cache_dir = SKYRENDER_TEST_TABLE_DIR;  // the suite's shared tables (tests/radiative/CMakeLists.txt)
+  const ReferenceSolver solver(Atmosphere(p), settings);
   const Atmosphere& a = solver.atmosphere();
   const View views[] = {
       // Observer in the shadow's edge, sun 2 deg below its horizon: the whole sky is twilight.

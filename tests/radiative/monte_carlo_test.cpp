@@ -38,6 +38,7 @@ const ReferenceSolver& solver(double T, int orders) {
     p.turbidity = T;
     SolverSettings settings;
     settings.scattering_orders = orders;
+    settings.cache_dir = SKYRENDER_TEST_TABLE_DIR;  // the suite's shared tables (tests/radiative/CMakeLists.txt)
     s = std::make_unique<ReferenceSolver>(Atmosphere(p), settings);
   }
   return *s;

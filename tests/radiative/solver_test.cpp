@@ -27,8 +27,10 @@ double nu_of(double theta, double phi, double theta_s) {
   return std::cos(theta) * std::cos(theta_s) + std::sin(theta) * std::sin(theta_s) * std::cos(phi);
 }
 
-// Solvers shared by the tests of this binary (each precomputes once). Tests of consistency
-// rather than accuracy use coarser tables (scale 0.6) to stay fast.
+// Solvers shared by the tests of this binary, through the suite's table cache (each set of tables
+// is precomputed once in the suite, whichever test or process needs it first). Tests of
+// consistency rather than accuracy use coarser tables (scale 0.6) to stay fast. The tests of the
+// precomputation itself (thread count, the disk cache) build theirs below.
 const ReferenceSolver& solver(const AtmosphereParameters& p, int orders = 0, double scale = 1.0) {
   static std::map<std::string, std::unique_ptr<ReferenceSolver>> cache;
   const std::string key = scattering_cache_key(p, TableSizes::scaled(scale), orders);
@@ -37,6 +39,7 @@ const ReferenceSolver& solver(const AtmosphereParameters& p, int orders = 0, dou
     SolverSettings settings;
     settings.scattering_orders = orders;
     settings.resolution_scale = scale;
+    settings.cache_dir = SKYRENDER_TEST_TABLE_DIR;
     s = std::make_unique<ReferenceSolver>(Atmosphere(p), settings);
   }
   return *s;

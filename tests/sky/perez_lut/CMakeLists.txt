@@ -12,4 +12,4 @@ skyrender_add_gtest(sky_perez_lut_reference_tests
   DEFINITIONS SKYRENDER_TEST_TABLE_DIR="${SKYRENDER_TEST_TABLE_DIR}"
   LABELS slow
   TIMEOUT 900
-  COST 70)
+  COST 130)
