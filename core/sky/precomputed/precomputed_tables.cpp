@@ -49,6 +49,21 @@ NodeRay node_ray(const TableAxes& a, const BrunetonRadii& b, double min_sun_cosi
   return n;
 }
 
+// The sun at the zenith (sun node 0: theta_s = 0, mu_s = cos 0 = 1 exactly) makes
+// nu = mu whatever the azimuth, so the phi nodes of that sun are one and the same ray: it is traced
+// at phi node 0 and its floats copied to the others (the same bits as tracing each; 1/mu_s of the
+// rays, less one in phi, not traced). In [r][mu_s][phi][mu] order the node at phi 0 is iphi * mu
+// entries before.
+bool repeats_the_zenith_sun_ray(int is, int iphi) { return is == 0 && iphi > 0; }
+void copy_the_zenith_sun_rays(const TableAxes& a, int floats_per_node, std::vector<float>& v) {
+  for (int ir = 0; ir < a.r; ++ir)
+    for (int iphi = 1; iphi < a.phi; ++iphi) {
+      const std::size_t first = static_cast<std::size_t>(ir) * a.mu_s * a.phi * a.mu;  // is = 0, iphi = 0
+      const std::size_t from = floats_per_node * first, to = floats_per_node * (first + static_cast<std::size_t>(iphi) * a.mu);
+      std::copy_n(v.begin() + from, floats_per_node * a.mu, v.begin() + to);
+    }
+}
+
 void put_rgb(std::vector<float>& v, std::size_t node, const Rgb& c) {
   v[3 * node] = c.r, v[3 * node + 1] = c.g, v[3 * node + 2] = c.b;
 }
@@ -110,9 +125,11 @@ PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const 
   tbb::parallel_for(std::size_t{0}, mie_axes.count(), [&](std::size_t idx) {
     int ir, is, inu, imu;
     mie_axes.split(idx, ir, is, inu, imu);
+    if (repeats_the_zenith_sun_ray(is, inu)) return;
     const NodeRay n = node_ray(mie_axes, t.radii, sizes.min_sun_cosine, ir, is, inu, imu);
     put_rgb(mie, idx, spectrum_to_rgb(single_mie_without_phase(solver, n).to_spectrum()));
   });
+  copy_the_zenith_sun_rays(mie_axes, 3, mie);
 
   // rest and ground: one solver ray per node, with the ground; the observer's last cumulative
   // in-scatter is the ray's without the ground.
@@ -122,6 +139,7 @@ PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const 
   tbb::parallel_for(std::size_t{0}, main_axes.count(), [&](std::size_t idx) {
     int ir, is, inu, imu;
     main_axes.split(idx, ir, is, inu, imu);
+    if (repeats_the_zenith_sun_ray(is, inu)) return;
     const NodeRay n = node_ray(main_axes, t.radii, sizes.min_sun_cosine, ir, is, inu, imu);
     FloatSpectrum air(0.0f);
     const RayStepObserver obs = [&](double, const FloatSpectrum& s, const OpticalColumns&) { air = s; };
@@ -136,6 +154,8 @@ PrecomputedTables build_precomputed_tables(const ReferenceSolver& solver, const 
     a[3] = m[0], a[4] = m[1], a[5] = m[2];
     put_rgb(t.ground, idx, {std::max(0.0f, ground_rgb.r), std::max(0.0f, ground_rgb.g), std::max(0.0f, ground_rgb.b)});
   });
+  copy_the_zenith_sun_rays(main_axes, 6, t.air);
+  copy_the_zenith_sun_rays(main_axes, 3, t.ground);
   return t;
 }
 
