@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <iterator>
 
@@ -25,30 +26,34 @@ void put_vector(std::string& out, const std::vector<T>& v) {
   out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
 
+// Reads a file from its current position, `left` bytes to its end, straight into the tables'
+// vectors (86 MB at the default sizes: no copy of the file's bytes on the way).
 struct Reader {
-  const std::string& bytes;
+  std::FILE* file;
+  std::uintmax_t left;
   const std::string& origin;
-  std::size_t pos = 0;
-  void need(std::size_t n) const {
-    if (pos + n > bytes.size()) throw InputError(origin + ": truncated scattering-table file");
+  void take(void* p, std::size_t n) {
+    if (n > left || std::fread(p, 1, n, file) != n) throw InputError(origin + ": truncated scattering-table file");
+    left -= n;
   }
   template <class T>
   T get() {
-    need(sizeof(T));
     T v;
-    std::memcpy(&v, bytes.data() + pos, sizeof(T));
-    pos += sizeof(T);
+    take(&v, sizeof(T));
+    return v;
+  }
+  // A vector whose element count n was read already.
+  template <class T>
+  std::vector<T> get_elements(std::uint64_t n, std::size_t expected) {
+    if (n != expected) throw InputError(origin + ": scattering-table file has a table of unexpected size");
+    if (n > left / sizeof(T)) throw InputError(origin + ": truncated scattering-table file");
+    std::vector<T> v(n);
+    take(static_cast<void*>(v.data()), n * sizeof(T));
     return v;
   }
   template <class T>
   std::vector<T> get_vector(std::size_t expected) {
-    const auto n = get<std::uint64_t>();
-    if (n != expected) throw InputError(origin + ": scattering-table file has a table of unexpected size");
-    need(n * sizeof(T));
-    std::vector<T> v(n);
-    std::memcpy(static_cast<void*>(v.data()), bytes.data() + pos, n * sizeof(T));
-    pos += n * sizeof(T);
-    return v;
+    return get_elements<T>(get<std::uint64_t>(), expected);
   }
 };
 
@@ -169,10 +174,12 @@ std::string ScatteringTables::serialize() const {
   return out;
 }
 
-ScatteringTables ScatteringTables::deserialize(const std::string& bytes, const std::string& origin) {
-  if (bytes.size() < sizeof(kMagic) || std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+ScatteringTables ScatteringTables::read(std::FILE* file, std::uintmax_t size, const std::string& origin) {
+  Reader in{file, size, origin};
+  char magic[sizeof(kMagic)];
+  in.take(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0)
     throw InputError(origin + ": not a skyrender scattering-table file (bad magic)");
-  Reader in{bytes, origin, sizeof(kMagic)};
   ScatteringTables t;
   t.sizes = in.get<TableSizes>();
   t.orders = in.get<std::int32_t>();
@@ -180,13 +187,13 @@ ScatteringTables ScatteringTables::deserialize(const std::string& bytes, const s
   if (n.r < 2 || n.mu_s < 2 || n.mu < 2 || n.phi < 2 || n.r > 4096 || n.mu_s > 4096 || n.mu > 4096 || n.phi > 4096)
     throw InputError(origin + ": scattering-table file has implausible sizes");
   const std::size_t nodes = static_cast<std::size_t>(n.r) * n.mu_s;
+  // Tables of single scattering alone have no moments and no A_M.
   const auto m = in.get<std::uint64_t>();
-  in.pos -= sizeof(std::uint64_t);
-  t.moments = in.get_vector<RadianceMoments>(m == 0 ? 0 : nodes);
+  t.moments = in.get_elements<RadianceMoments>(m, m == 0 ? 0 : nodes);
   t.aerosol = in.get_vector<FloatSpectrum>(m == 0 ? 0 : nodes * n.mu * n.phi);
   t.sky_irradiance = in.get_vector<FloatSpectrum>(nodes);
   t.ground_sky_irradiance = in.get_vector<FloatSpectrum>(n.mu_s);
-  if (in.pos != bytes.size()) throw InputError(origin + ": scattering-table file has trailing bytes");
+  if (in.left != 0) throw InputError(origin + ": scattering-table file has trailing bytes");
   return t;
 }
 

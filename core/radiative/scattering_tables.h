@@ -18,6 +18,7 @@
 //   J_ms = beta_R(z) 3/(16 pi) (m0 + w^T M w) + beta_a,sca(z) A_M
 // with the exact density profiles, so the tables only hold smooth functions of r.
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -93,8 +94,10 @@ struct ScatteringTables {
   bool has_multiple_scattering() const { return !moments.empty(); }
 
   std::string serialize() const;
-  // Throws InputError (naming `origin`) when the bytes are not a table of these sizes.
-  static ScatteringTables deserialize(const std::string& bytes, const std::string& origin);
+  // The tables serialize() wrote, read from `file` at its current position, `size` bytes before
+  // its end, straight into the vectors. Throws InputError (naming `origin`) when those bytes are
+  // not tables of the sizes they state, are truncated or are followed by more.
+  static ScatteringTables read(std::FILE* file, std::uintmax_t size, const std::string& origin);
 };
 
 }  // namespace skyrender

@@ -3,6 +3,7 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
@@ -51,14 +52,18 @@ std::filesystem::path scattering_cache_file(const std::filesystem::path& dir, co
 std::optional<ScatteringTables> load_cached_tables(const std::filesystem::path& dir, const std::string& key) {
   const std::filesystem::path file = scattering_cache_file(dir, key);
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) return std::nullopt;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) return std::nullopt;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.string().c_str(), "rb"), &std::fclose);
+  if (!f) return std::nullopt;
+  // The file: the key's length, the key, then the tables (store_cached_tables).
+  std::uint64_t n = 0;
+  if (size < sizeof n || std::fread(&n, 1, sizeof n, f.get()) != sizeof n || n != key.size() || size - sizeof n < n)
+    return std::nullopt;
+  std::string stored(n, '\0');
+  if (std::fread(stored.data(), 1, n, f.get()) != n || stored != key) return std::nullopt;
   try {
-    const std::string bytes = read_file(file);
-    const std::uint64_t n = key.size();
-    if (bytes.size() < sizeof n || std::memcmp(bytes.data(), &n, sizeof n) != 0 || bytes.size() < sizeof n + n ||
-        bytes.compare(sizeof n, n, key) != 0)
-      return std::nullopt;
-    return ScatteringTables::deserialize(bytes.substr(sizeof n + n), file.string());
+    return ScatteringTables::read(f.get(), size - sizeof n - n, file.string());
   } catch (const InputError&) {
     return std::nullopt;  // corrupt or foreign: recompute and overwrite
   }

@@ -326,6 +326,14 @@ TEST(ReferenceSolver, TablesAreCachedOnDisk) {
   const ReferenceSolver fourth(a, s);
   EXPECT_FALSE(fourth.loaded_from_cache());
   EXPECT_EQ(first.sky_radiance(r, 0.5, 0.6, 0.2), fourth.sky_radiance(r, 0.5, 0.6, 0.2));
+  // A file one byte short, or one byte long: ignored and rewritten as well.
+  const std::string good = read_file(scattering_cache_file(dir, key));
+  for (const std::string& bad : {good.substr(0, good.size() - 1), good + "x"}) {
+    write_file_atomically(scattering_cache_file(dir, key), bad);
+    const ReferenceSolver again(a, s);
+    EXPECT_FALSE(again.loaded_from_cache()) << bad.size() << " of " << good.size() << " bytes";
+    EXPECT_TRUE(read_file(scattering_cache_file(dir, key)) == good);
+  }
   std::filesystem::remove_all(dir);
 }
 
