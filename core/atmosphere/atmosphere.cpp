@@ -55,9 +55,11 @@ Atmosphere::Atmosphere(const AtmosphereParameters& parameters)
   ozone_abs_peak_ = ozone_cross_section_m2() * ozone_peak_per_m3;
 
   const double Rg = p_.ground_radius_m, Rt = p_.top_radius_m;
-  auto exact = [this, Rt](double r, double mu) {
+  // The table computes its rows when first read, possibly after this Atmosphere is gone: the
+  // function owns a copy of it, taken before the table exists (so no copy refers to itself).
+  auto exact = [profile = *this, Rt](double r, double mu) {
     const double disc = std::max(0.0, r * r * (mu * mu - 1.0) + Rt * Rt);
-    return columns(r, mu, std::max(0.0, -r * mu + std::sqrt(disc)));
+    return profile.columns(r, mu, std::max(0.0, -r * mu + std::sqrt(disc)));
   };
   table_ = std::make_shared<const OpticalColumnTable>(Rg, Rt, kColumnTableMu, kColumnTableR, exact);
   set_aerosols();

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
+#include <tbb/parallel_for.h>
 
 #include "core/common/earth.h"
 #include "core/common/math_constants.h"
@@ -23,14 +24,16 @@ SunSkyTable::SunSkyTable(const RadialSunFunction& sun, const RadialSunFunction& 
     : max_altitude_m_(max_altitude_m), values_(static_cast<std::size_t>(kAltitudes) * kMuS) {
   // Negative RGB of a saturated spectrum are clipped: irradiance is never negative.
   const auto positive = [](Rgb c) { return Rgb{std::max(0.0f, c.r), std::max(0.0f, c.g), std::max(0.0f, c.b)}; };
-  for (int i = 0; i < kAltitudes; ++i) {
+  // In parallel over the altitudes: each entry is its own function values, so the table is the
+  // same whatever the thread count (sun and sky are read concurrently: they must be thread-safe).
+  tbb::parallel_for(0, kAltitudes, [&](int i) {
     const double u = static_cast<double>(i) / (kAltitudes - 1);
     const double r_m = earth::kGroundRadius_m + max_altitude_m_ * u * u;
     for (int j = 0; j < kMuS; ++j) {
       const double mu_s = t_to_mu(kMinT + (1.0 - kMinT) * j / (kMuS - 1));
       values_[static_cast<std::size_t>(i) * kMuS + j] = {positive(spectrum_to_rgb(sun(r_m, mu_s))), positive(spectrum_to_rgb(sky(r_m, mu_s)))};
     }
-  }
+  });
 }
 
 SunSkyTable::Entry SunSkyTable::lookup(double altitude_m, double mu_s) const {

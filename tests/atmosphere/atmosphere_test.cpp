@@ -3,6 +3,11 @@
 #include "core/atmosphere/atmosphere.h"
 
 #include <cmath>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include <tbb/parallel_for.h>
 
 #include <gtest/gtest.h>
 
@@ -182,6 +187,33 @@ TEST(Atmosphere, WithTurbidityOnlyChangesAerosols) {
   EXPECT_EQ(b.aerosol_extinction(0.0), fresh.aerosol_extinction(0.0));
   EXPECT_EQ(b.rayleigh_scattering(0.0), a.rayleigh_scattering(0.0));
   EXPECT_THROW(a.with_turbidity(0.5), InputError);
+}
+
+// The table of columns computes a row when first read (optical_column_table.h): read from many
+// threads at once, in another order, it gives the bits of a table read row after row from one
+// thread; and it outlives the Atmosphere that created it (a copy holds it: under the sanitizers a
+// row computed through a dangling Atmosphere is a use after free).
+TEST(Atmosphere, ColumnTableReadConcurrentlyGivesTheSameBits) {
+  std::vector<std::pair<double, double>> at;
+  for (int i = 0; i <= 40; ++i)
+    for (int k = 0; k <= 60; ++k) at.emplace_back(AtmosphereParameters{}.ground_radius_m + 100e3 * (i / 40.0) * (i / 40.0), -0.3 + 1.3 * k / 60.0);
+  const Atmosphere serial(with_turbidity(3.0));
+  std::vector<OpticalColumns> expected;
+  for (const auto& [r, mu] : at) expected.push_back(serial.column_table().to_top(r, mu));
+
+  auto creator = std::make_unique<Atmosphere>(with_turbidity(3.0));  // on the heap: freed memory, which the sanitizers see
+  const Atmosphere copy = creator->with_turbidity(5.0);
+  creator.reset();
+  std::vector<OpticalColumns> got(at.size());
+  tbb::parallel_for(std::size_t{0}, at.size(), [&](std::size_t n) {
+    const std::size_t idx = at.size() - 1 - (n * 7919) % at.size();  // a scattered order (7919 is prime to the count)
+    got[idx] = copy.column_table().to_top(at[idx].first, at[idx].second);
+  });
+  for (std::size_t n = 0; n < at.size(); ++n) {
+    EXPECT_EQ(got[n].molecular_m, expected[n].molecular_m) << n;
+    EXPECT_EQ(got[n].aerosol_m, expected[n].aerosol_m) << n;
+    EXPECT_EQ(got[n].ozone_m, expected[n].ozone_m) << n;
+  }
 }
 
 TEST(Atmosphere, BadParametersThrowInputError) {
