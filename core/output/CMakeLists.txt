@@ -13,6 +13,6 @@ const std::string& embedded_ocio_config() {
 " @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/configs/ocio/config.ocio)
 
-add_library(sr_output STATIC image_writers.cpp png_writer.cpp display_encoder.cpp run_log.cpp ${_ocio_cpp})
+add_library(sr_output STATIC image_writers.cpp exr_encoder.cpp half_conversion.cpp png_writer.cpp display_encoder.cpp run_log.cpp ${_ocio_cpp})
 target_link_libraries(sr_output PUBLIC sr_common OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO TBB::tbb
                       PRIVATE PkgConfig::LIBDEFLATE skyrender_warnings)

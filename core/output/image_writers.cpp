@@ -7,9 +7,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <map>
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/output/exr_encoder.h"
+#include "core/output/half_conversion.h"
 
 namespace skyrender {
 namespace {
@@ -53,39 +56,33 @@ constexpr float kHalfMax = 65504.0f;
 
 }  // namespace
 
-void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression) {
-  OIIO::ImageSpec spec(image.width, image.height, 3, OIIO::TypeDesc::HALF);
-  spec.channelnames = {"R", "G", "B"};
-  // zip and zips at zlib level 1: on rendered frames 0.6 of the CPU of the default level 6 for
-  // a file 1.4x bigger, still a third of piz's (docs/performance.md, "Writing").
-  spec.attribute("compression", compression == "zip" || compression == "zips" ? compression + ":1" : compression);
-  // OIIO would otherwise stamp nothing time-dependent into an EXR; say what the numbers are.
-  spec.attribute("skyrender:colorspace", "lin_rec709 (scene-linear Rec.709 primaries, D65)");
-  // OIIO stamps the wall-clock time into "DateTime" unless one is given; an empty one keeps the
-  // bytes of a frame a function of its inputs alone.
-  spec.attribute("DateTime", "");
-  spec.attribute("skyrender:units", "kcd/m^2");
-  spec.attribute("skyrender:to_cd_m2", kExrUnit_cd_m2);
-  apply_metadata(spec, metadata, false);
-  if (!image.aovs.any()) {
-    // The beauty alone: the default frame, its bytes unchanged by the layers' code. Converted to
-    // half here (OIIO's own float-to-half conversion of the buffer is slower).
-    std::vector<std::uint16_t> half(image.pixels.size() * 3);
-    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
-      const Rgb& c = image.pixels[i];
-      half[3 * i + 0] = Imath::half(std::min(c.r / kExrUnit_cd_m2, kHalfMax)).bits();
-      half[3 * i + 1] = Imath::half(std::min(c.g / kExrUnit_cd_m2, kHalfMax)).bits();
-      half[3 * i + 2] = Imath::half(std::min(c.b / kExrUnit_cd_m2, kHalfMax)).bits();
-    }
-    write_with_oiio(path, spec, OIIO::TypeDesc::HALF, half.data());
-    return;
-  }
-  // The AOV layers beside the beauty, named as OpenEXR layers ("layer.R") so that oiiotool, Nuke
-  // and Blender see them as layers; half float like the beauty, except Z in float32 (half stops at
-  // 65504 m, and a view along the ground sees farther). Radiance layers in the beauty's kcd m^-2,
-  // clamped like it.
-  // The pixels go to OIIO in the file's own packed layout (half, except Z's float32): its
-  // conversion of a float buffer to per-channel formats costs ~0.5 s a 1280x720 frame.
+namespace {
+
+// The channels of an EXR frame and its pixels in their file formats, interleaved (ExrEncoder's
+// input, and OIIO's for the other compressions).
+struct ExrPixels {
+  std::vector<ExrChannel> channels;
+  std::vector<std::uint8_t> bytes;
+  std::vector<ExrAttribute> attributes;  // beyond the metadata: what the channels mean
+};
+
+ExrPixels beauty_pixels(const FrameImage& image) {
+  // Converted to half here (half_conversion.h), R, G, B of each pixel in turn as in image.pixels.
+  static_assert(sizeof(Rgb) == 3 * sizeof(float), "Rgb is three packed floats");
+  ExrPixels p;
+  p.channels = {{"R"}, {"G"}, {"B"}};
+  std::vector<std::uint16_t> bits(image.pixels.size() * 3);
+  radiance_to_half(&image.pixels.data()->r, bits.size(), bits.data());
+  p.bytes.resize(bits.size() * 2);
+  std::memcpy(p.bytes.data(), bits.data(), p.bytes.size());
+  return p;
+}
+
+// The AOV layers beside the beauty, named as OpenEXR layers ("layer.R") so that oiiotool, Nuke
+// and Blender see them as layers; half float like the beauty, except Z in float32 (half stops at
+// 65504 m, and a view along the ground sees farther). Radiance layers in the beauty's kcd m^-2,
+// clamped like it.
+ExrPixels aov_pixels(const FrameImage& image) {
   const FrameAovs& a = image.aovs;
   const std::size_t n = image.pixels.size();
   struct Channel {
@@ -127,24 +124,20 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
     channels.push_back(h);
   }
 
-  spec.nchannels = static_cast<int>(channels.size());
-  spec.channelnames.clear();
-  spec.channelformats.clear();
+  ExrPixels p;
   std::size_t pixel_bytes = 0;
-  for (std::size_t c = 0; c < channels.size(); ++c) {
-    spec.channelnames.push_back(channels[c].name);
-    spec.channelformats.push_back(channels[c].float32 ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
-    if (channels[c].name == "Z") spec.z_channel = static_cast<int>(c);
-    pixel_bytes += channels[c].float32 ? 4 : 2;
+  for (const Channel& ch : channels) {
+    p.channels.push_back({ch.name, ch.float32 ? ExrPixelType::kFloat : ExrPixelType::kHalf});
+    pixel_bytes += ch.float32 ? 4 : 2;
   }
-  spec.attribute("skyrender:aov_identity", "R,G,B = object * transmittance + inscatter on every pixel; sky: object 0, transmittance 0, "
-                                           "inscatter the sky radiance");
-  if (!a.depth_m.empty()) spec.attribute("skyrender:aov_Z", "m along the view ray to the hit, float32; +inf for sky");
-  if (!a.hit.empty()) spec.attribute("skyrender:aov_hit", "0 sky, 1 terrain, 2 ground sphere");
-  std::vector<unsigned char> packed(n * pixel_bytes);
+  p.attributes = {exr_string("skyrender:aov_identity", "R,G,B = object * transmittance + inscatter on every pixel; sky: object 0, "
+                                                       "transmittance 0, inscatter the sky radiance")};
+  if (!a.depth_m.empty()) p.attributes.push_back(exr_string("skyrender:aov_Z", "m along the view ray to the hit, float32; +inf for sky"));
+  if (!a.hit.empty()) p.attributes.push_back(exr_string("skyrender:aov_hit", "0 sky, 1 terrain, 2 ground sphere"));
+  p.bytes.resize(n * pixel_bytes);
   std::size_t offset = 0;
   for (const Channel& ch : channels) {
-    unsigned char* out = packed.data() + offset;
+    unsigned char* out = p.bytes.data() + offset;
     for (std::size_t i = 0; i < n; ++i, out += pixel_bytes) {
       if (ch.depth_m) {
         std::memcpy(out, &ch.depth_m[i], 4);
@@ -154,8 +147,8 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
       if (ch.hit) {
         v = static_cast<float>(ch.hit[i]);
       } else {
-        const Rgb& p = ch.rgb[i];
-        v = ch.component == 0 ? p.r : (ch.component == 1 ? p.g : p.b);
+        const Rgb& px = ch.rgb[i];
+        v = ch.component == 0 ? px.r : (ch.component == 1 ? px.g : px.b);
         if (ch.radiance) v = std::min(v / kExrUnit_cd_m2, kHalfMax);
       }
       const std::uint16_t bits = Imath::half(v).bits();
@@ -163,7 +156,66 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
     }
     offset += ch.float32 ? 4 : 2;
   }
-  write_with_oiio(path, spec, OIIO::TypeDesc::UNKNOWN, packed.data());
+  return p;
+}
+
+// The frame's header attributes: what the numbers are, then the metadata (whose names may
+// replace them).
+std::vector<ExrAttribute> frame_attributes(const Metadata& metadata, const std::vector<ExrAttribute>& layers) {
+  std::vector<ExrAttribute> a = {exr_string("skyrender:colorspace", "lin_rec709 (scene-linear Rec.709 primaries, D65)"),
+                                 exr_string("skyrender:units", "kcd/m^2"), exr_float("skyrender:to_cd_m2", kExrUnit_cd_m2)};
+  for (const MetadataValue& m : metadata) {
+    if (const auto* s = std::get_if<std::string>(&m.value)) a.push_back(exr_string(m.name, *s));
+    else if (const auto* i = std::get_if<int>(&m.value)) a.push_back(exr_int(m.name, *i));
+    else if (const auto* f = std::get_if<float>(&m.value)) a.push_back(exr_float(m.name, *f));
+    else a.push_back(exr_floats(m.name, std::get<std::vector<float>>(m.value)));
+  }
+  a.insert(a.end(), layers.begin(), layers.end());
+  return a;
+}
+
+// Compressions other than none, zip and zips: OIIO's writer (OpenEXR's own codecs).
+void write_exr_with_oiio(const std::string& path, int width, int height, const ExrPixels& p, const Metadata& metadata,
+                         const std::string& compression) {
+  OIIO::ImageSpec spec(width, height, static_cast<int>(p.channels.size()), OIIO::TypeDesc::HALF);
+  spec.channelnames.clear();
+  spec.channelformats.clear();
+  for (std::size_t c = 0; c < p.channels.size(); ++c) {
+    spec.channelnames.push_back(p.channels[c].name);
+    spec.channelformats.push_back(p.channels[c].type == ExrPixelType::kFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
+    if (p.channels[c].name == "Z") spec.z_channel = static_cast<int>(c);
+  }
+  spec.attribute("compression", compression);
+  // OIIO stamps the wall-clock time into "DateTime" unless one is given; an empty one keeps the
+  // bytes of a frame a function of its inputs alone.
+  spec.attribute("DateTime", "");
+  spec.attribute("skyrender:colorspace", "lin_rec709 (scene-linear Rec.709 primaries, D65)");
+  spec.attribute("skyrender:units", "kcd/m^2");
+  spec.attribute("skyrender:to_cd_m2", kExrUnit_cd_m2);
+  apply_metadata(spec, metadata, false);
+  for (const ExrAttribute& a : p.attributes) spec.attribute(a.name, a.value);  // the layers' notes: strings
+  // The pixels go to OIIO in the file's own packed layout (per-channel formats): its conversion of
+  // a float buffer to per-channel formats costs ~0.5 s a 1280x720 frame.
+  const bool mixed = std::any_of(p.channels.begin(), p.channels.end(), [](const ExrChannel& c) { return c.type != ExrPixelType::kHalf; });
+  write_with_oiio(path, spec, mixed ? OIIO::TypeDesc::UNKNOWN : OIIO::TypeDesc::HALF, p.bytes.data());
+}
+
+}  // namespace
+
+void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression) {
+  const ExrPixels p = image.aovs.any() ? aov_pixels(image) : beauty_pixels(image);
+  // none, zip and zips: our encoder (exr_encoder.h); zip and zips at zlib level 1, on rendered
+  // frames 0.6 of the CPU of the default level 6 for a file 1.4x bigger, still a third of piz's
+  // (docs/performance.md, "Writing").
+  const ExrCompression* own = nullptr;
+  static const std::map<std::string, ExrCompression> kOwn = {
+      {"none", ExrCompression::kNone}, {"zip", ExrCompression::kZip}, {"zips", ExrCompression::kZips}};
+  if (const auto it = kOwn.find(compression); it != kOwn.end()) own = &it->second;
+  if (!own) {
+    write_exr_with_oiio(path, image.width, image.height, p, metadata, compression);
+    return;
+  }
+  write_file_atomically(path, encode_exr(image.width, image.height, p.channels, p.bytes, frame_attributes(metadata, p.attributes), *own));
 }
 
 FrameImage read_image(const std::string& path, Metadata* metadata) {

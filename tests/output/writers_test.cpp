@@ -8,11 +8,16 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include <OpenImageIO/half.h>
+#include <OpenImageIO/imageio.h>
+
 #include "core/common/error.h"
+#include "core/output/half_conversion.h"
 #include "core/output/image_writers.h"
 #include "core/output/run_log.h"
 
@@ -44,8 +49,10 @@ TEST(ExrWriter, WritesKcdPerSquareMetreClampsToHalfAndKeepsMetadata) {
   image.at(1, 0) = Rgb{1e9f, 1.0f, 0.0f};                         // beyond half's range
   image.at(2, 1) = Rgb{0.25f, 0.5f, 0.75f};                       // below half's normal range in kcd
   const Metadata meta = {{"skyrender:model", std::string("none")}, {"skyrender:frame", 7}, {"skyrender:turbidity", 2.5f}};
-  const fs::path path = dir.path / "frame.exr";
-  write_exr(path.string(), image, meta, "piz");
+  for (const char* compression : {"piz", "zip", "none"}) {
+  SCOPED_TRACE(compression);
+  const fs::path path = dir.path / (std::string(compression) + ".exr");
+  write_exr(path.string(), image, meta, compression);
   EXPECT_EQ(files_in(dir.path), 1u) << "a temporary file was left behind";
   Metadata read_meta;
   const FrameImage back = read_image(path.string(), &read_meta);
@@ -69,6 +76,111 @@ TEST(ExrWriter, WritesKcdPerSquareMetreClampsToHalfAndKeepsMetadata) {
   EXPECT_TRUE(model);
   EXPECT_TRUE(frame);
   EXPECT_TRUE(units);
+  fs::remove(path);
+  }
+}
+
+// Every channel's values and every attribute of a file, as OIIO reads them.
+struct ExrAsRead {
+  std::vector<std::string> channels;
+  std::vector<float> values;
+  std::map<std::string, std::string> attributes;
+  int z_channel = -1;
+};
+ExrAsRead read_exr(const fs::path& path) {
+  auto in = OIIO::ImageInput::open(path.string());
+  EXPECT_TRUE(in) << path << ": " << OIIO::geterror();
+  ExrAsRead r;
+  if (!in) return r;
+  const OIIO::ImageSpec& spec = in->spec();
+  r.channels = spec.channelnames;
+  r.z_channel = spec.z_channel;
+  r.values.resize(static_cast<std::size_t>(spec.width) * spec.height * spec.nchannels);
+  EXPECT_TRUE(in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, r.values.data())) << in->geterror();
+  for (const auto& a : spec.extra_attribs) r.attributes[a.name().string()] = a.type().c_str() + std::string(" ") + a.get_string();
+  return r;
+}
+
+// The frames' own EXR encoder (none, zip, zips: exr_encoder.h) against OIIO's writer with
+// OpenEXR's lossless piz, read back through OIIO: the same channels, the same values bit for
+// bit, the same attributes with the same types, for the beauty alone and with every AOV layer
+// (float32 Z), on a frame whose height is not a multiple of zip's 16-line blocks, with an
+// attribute name of 32 characters or more (the "long names" bit) and values across half's range.
+TEST(ExrWriter, OwnEncoderReadsBackAsOpenExrsOwnWriter) {
+  TempDir dir;
+  FrameImage image(37, 35);
+  std::uint32_t state = 12345;
+  auto next = [&] { return (state = state * 1664525u + 1013904223u) / 4294967296.0f; };
+  for (Rgb& c : image.pixels) c = Rgb{1e5f * next() * next() * next(), 3000.0f * next(), next() < 0.1f ? 0.0f : 50.0f * next()};
+  image.at(3, 4) = Rgb{1e12f, 1e-3f, 0.0f};
+  const Metadata meta = {{"Software", std::string("skyrender test")},
+                         {"skyrender:frame", 7},
+                         {"skyrender:turbidity", 2.5f},
+                         {"skyrender:camera_forward", std::vector<float>{0.0f, 0.6f, -0.8f}},
+                         {"skyrender:a_name_of_thirty_two_characters", std::string("long")},
+                         {"skyrender:model_identity", std::string()}};
+  for (const bool aovs : {false, true}) {
+    SCOPED_TRACE(aovs ? "AOV layers" : "beauty alone");
+    FrameImage frame = image;
+    if (aovs) {
+      const std::size_t n = frame.pixels.size();
+      frame.aovs.transmittance.assign(n, Rgb{0.5f, 0.25f, 0.125f});
+      frame.aovs.inscatter = frame.pixels;
+      frame.aovs.object.assign(n, Rgb{10.0f, 20.0f, 30.0f});
+      frame.aovs.depth_m.resize(n);
+      frame.aovs.hit.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        frame.aovs.depth_m[i] = i % 5 == 0 ? std::numeric_limits<float>::infinity() : 1e6f * next();
+        frame.aovs.hit[i] = static_cast<std::uint8_t>(i % 3);
+      }
+    }
+    const fs::path oracle = dir.path / "piz.exr";
+    write_exr(oracle.string(), frame, meta, "piz");
+    const ExrAsRead expected = read_exr(oracle);
+    ASSERT_EQ(expected.channels.size(), aovs ? 14u : 3u);
+    for (const char* compression : {"zip", "zips", "none"}) {
+      SCOPED_TRACE(compression);
+      const fs::path path = dir.path / (std::string(compression) + ".exr");
+      write_exr(path.string(), frame, meta, compression);
+      const ExrAsRead got = read_exr(path);
+      EXPECT_EQ(got.channels, expected.channels);
+      EXPECT_EQ(got.z_channel, expected.z_channel);
+      ASSERT_EQ(got.values.size(), expected.values.size());
+      EXPECT_EQ(std::memcmp(got.values.data(), expected.values.data(), got.values.size() * sizeof(float)), 0) << "pixel values differ";
+      std::map<std::string, std::string> a = expected.attributes, b = got.attributes;
+      for (auto* m : {&a, &b}) {
+        m->erase("compression");  // differs by design
+        m->erase("DateTime");     // OIIO's empty stamp (the piz file only)
+      }
+      EXPECT_EQ(b, a);
+      EXPECT_EQ(got.attributes.at("compression").substr(got.attributes.at("compression").find(' ') + 1), compression);
+    }
+  }
+}
+
+// radiance_to_half (eight at a time with F16C where the CPU has it, half_conversion.h) against
+// Imath's one-at-a-time half(min(v / 1000, 65504)), on float bit patterns spaced over every
+// exponent from 0 to beyond the clamp, both signs, in a count that leaves a tail of seven.
+TEST(HalfConversion, GivesImathsBitsForEveryRange) {
+  std::vector<float> v;
+  for (std::uint32_t bits = 0; bits < 0x4d000000u; bits += 997u)
+    for (const std::uint32_t sign : {0u, 0x80000000u}) {
+      float f;
+      const std::uint32_t b = bits | sign;
+      std::memcpy(&f, &b, 4);
+      v.push_back(f);
+    }
+  v.push_back(65504.0f * 1000.0f);
+  v.push_back(1e30f);
+  while (v.size() % 8 != 7) v.push_back(0.5f);
+  std::vector<std::uint16_t> got(v.size());
+  radiance_to_half(v.data(), v.size(), got.data());
+  std::size_t differ = 0;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const std::uint16_t expected = Imath::half(std::min(v[i] / kExrUnit_cd_m2, 65504.0f)).bits();
+    if (got[i] != expected && differ++ < 5) ADD_FAILURE() << v[i] << ": " << got[i] << " instead of " << expected;
+  }
+  EXPECT_EQ(differ, 0u) << "of " << v.size();
 }
 
 TEST(ExrWriter, AFailedWriteLeavesNothing) {

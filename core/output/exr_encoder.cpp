@@ -1,0 +1,188 @@
+#include "core/output/exr_encoder.h"
+
+#include <libdeflate.h>
+
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <memory>
+
+#include "core/common/error.h"
+
+namespace skyrender {
+namespace {
+
+// Little-endian values (the file's byte order; x86 and ARM Linux are little-endian, the static
+// assert below says so).
+template <class T>
+void put(std::string& out, T v) {
+  static_assert(sizeof(T) <= 8);
+  char b[sizeof(T)];
+  std::memcpy(b, &v, sizeof(T));
+  out.append(b, sizeof(T));
+}
+static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the EXR encoder writes the host's byte order");
+
+void put_attribute(std::string& out, const ExrAttribute& a) {
+  out += a.name;
+  out += '\0';
+  out += a.type;
+  out += '\0';
+  put(out, static_cast<std::int32_t>(a.value.size()));
+  out += a.value;
+}
+
+std::string box2i(int x_max, int y_max) {
+  std::string v;
+  for (std::int32_t x : {0, 0, x_max, y_max}) put(v, x);
+  return v;
+}
+
+// The channel list: name, pixel type, pLinear 0, three reserved bytes, x and y sampling 1; a zero
+// byte after the last.
+std::string chlist(const std::vector<ExrChannel>& sorted) {
+  std::string v;
+  for (const ExrChannel& c : sorted) {
+    v += c.name;
+    v += '\0';
+    put(v, static_cast<std::int32_t>(c.type));
+    v.append(4, '\0');
+    put(v, std::int32_t{1});
+    put(v, std::int32_t{1});
+  }
+  v += '\0';
+  return v;
+}
+
+int lines_per_block(ExrCompression c) { return c == ExrCompression::kZip ? 16 : 1; }
+
+// OpenEXR's ZIP preprocessing of a block of raw bytes: the even-indexed bytes, then the odd ones
+// (the low and high bytes of the halves apart), then each byte replaced by its difference from
+// the previous one plus 128 (modulo 256).
+void reorder_and_predict(const std::uint8_t* raw, std::size_t n, std::uint8_t* out) {
+  std::uint8_t* t1 = out;
+  std::uint8_t* t2 = out + (n + 1) / 2;
+  for (std::size_t i = 0; i < n; i += 2) {
+    *t1++ = raw[i];
+    if (i + 1 < n) *t2++ = raw[i + 1];
+  }
+  int previous = n > 0 ? out[0] : 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    const int d = int(out[i]) - previous + (128 + 256);
+    previous = out[i];
+    out[i] = static_cast<std::uint8_t>(d);
+  }
+}
+
+struct CompressorDeleter {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+
+}  // namespace
+
+ExrAttribute exr_string(const std::string& name, const std::string& text) { return {name, "string", text}; }
+ExrAttribute exr_int(const std::string& name, int v) {
+  ExrAttribute a{name, "int", {}};
+  put(a.value, static_cast<std::int32_t>(v));
+  return a;
+}
+ExrAttribute exr_float(const std::string& name, float v) {
+  ExrAttribute a{name, "float", {}};
+  put(a.value, v);
+  return a;
+}
+ExrAttribute exr_floats(const std::string& name, const std::vector<float>& v) {
+  ExrAttribute a{name, v.size() == 2 ? "v2f" : (v.size() == 3 ? "v3f" : "floatvector"), {}};
+  for (float x : v) put(a.value, x);
+  return a;
+}
+
+std::string encode_exr(int width, int height, const std::vector<ExrChannel>& channels, const std::vector<std::uint8_t>& pixels,
+                       const std::vector<ExrAttribute>& attributes, ExrCompression compression) {
+  std::size_t pixel_bytes = 0;
+  for (const ExrChannel& c : channels) pixel_bytes += c.bytes();
+  if (width <= 0 || height <= 0 || channels.empty() || pixels.size() != pixel_bytes * width * height)
+    throw RunError("EXR: pixel buffer does not match " + std::to_string(width) + "x" + std::to_string(height) + " with " +
+                   std::to_string(channels.size()) + " channel(s)");
+
+  // The file's channel order (sorted by name) and where each channel sits in an input pixel.
+  std::vector<std::size_t> order(channels.size());
+  std::vector<std::size_t> offset(channels.size());
+  for (std::size_t c = 0, at = 0; c < channels.size(); ++c) {
+    order[c] = c;
+    offset[c] = at;
+    at += channels[c].bytes();
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return channels[a].name < channels[b].name; });
+  std::vector<ExrChannel> sorted;
+  for (std::size_t c : order) sorted.push_back(channels[c]);
+
+  // The header: the required attributes and the caller's, sorted by name (a later one of the same
+  // name replaces an earlier one). Names of 32 characters or more set the "long names" bit.
+  std::map<std::string, ExrAttribute> header;
+  for (const ExrAttribute& a : attributes) header[a.name] = a;
+  header["channels"] = {"channels", "chlist", chlist(sorted)};
+  header["compression"] = {"compression", "compression", std::string(1, static_cast<char>(compression))};
+  header["dataWindow"] = {"dataWindow", "box2i", box2i(width - 1, height - 1)};
+  header["displayWindow"] = {"displayWindow", "box2i", box2i(width - 1, height - 1)};
+  header["lineOrder"] = {"lineOrder", "lineOrder", std::string(1, '\0')};  // increasing y
+  header["pixelAspectRatio"] = exr_float("pixelAspectRatio", 1.0f);
+  header["screenWindowCenter"] = exr_floats("screenWindowCenter", {0.0f, 0.0f});
+  header["screenWindowWidth"] = exr_float("screenWindowWidth", 1.0f);
+  bool long_names = false;
+  for (const auto& [name, a] : header) long_names |= name.size() >= 32 || a.type.size() >= 32;
+  for (const ExrChannel& c : sorted) long_names |= c.name.size() >= 32;
+
+  std::string out;
+  put(out, std::int32_t{20000630});                          // magic
+  put(out, static_cast<std::int32_t>(2 | (long_names ? 0x400 : 0)));  // version 2, scanline, single part
+  for (const auto& [name, a] : header) put_attribute(out, a);
+  out += '\0';
+
+  // The offset table, then the blocks: y of the first line, the data's size, the data.
+  const int lines = lines_per_block(compression);
+  const int blocks = (height + lines - 1) / lines;
+  const std::size_t table_at = out.size();
+  out.append(static_cast<std::size_t>(blocks) * 8, '\0');
+  // Room for the blocks (their headers and raw data; a guess of a quarter of that compressed).
+  const std::size_t raw_total = pixels.size() + 8 * static_cast<std::size_t>(blocks);
+  out.reserve(out.size() + (compression == ExrCompression::kNone ? raw_total : raw_total / 4));
+  std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
+  if (compression != ExrCompression::kNone) {
+    compressor.reset(libdeflate_alloc_compressor(1));  // zlib level 1, as the frames' zip always was
+    if (!compressor) throw RunError("EXR: cannot allocate a compressor");
+  }
+  const std::size_t line_bytes = pixel_bytes * width;
+  std::vector<std::uint8_t> raw(line_bytes * lines), predicted(raw.size()), packed;
+  if (compressor) packed.resize(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
+  for (int b = 0; b < blocks; ++b) {
+    const int y0 = b * lines, y1 = std::min(height, y0 + lines);
+    // Each line: every channel's values across the line, channel after channel.
+    std::uint8_t* o = raw.data();
+    for (int y = y0; y < y1; ++y) {
+      const std::uint8_t* line = pixels.data() + static_cast<std::size_t>(y) * line_bytes;
+      for (std::size_t k = 0; k < sorted.size(); ++k) {
+        const std::size_t c = order[k], size = channels[c].bytes();
+        const std::uint8_t* in = line + offset[c];
+        for (int x = 0; x < width; ++x, in += pixel_bytes, o += size) std::memcpy(o, in, size);
+      }
+    }
+    const std::size_t raw_size = static_cast<std::size_t>(o - raw.data());
+    const std::uint8_t* data = raw.data();
+    std::size_t data_size = raw_size;
+    if (compressor) {
+      reorder_and_predict(raw.data(), raw_size, predicted.data());
+      const std::size_t n = libdeflate_zlib_compress(compressor.get(), predicted.data(), raw_size, packed.data(), packed.size());
+      // A block that does not shrink is stored raw (the reader tells them apart by the size).
+      if (n > 0 && n < raw_size) data = packed.data(), data_size = n;
+    }
+    const std::uint64_t at = out.size();
+    std::memcpy(out.data() + table_at + 8 * static_cast<std::size_t>(b), &at, 8);
+    put(out, static_cast<std::int32_t>(y0));
+    put(out, static_cast<std::int32_t>(data_size));
+    out.append(reinterpret_cast<const char*>(data), data_size);
+  }
+  return out;
+}
+
+}  // namespace skyrender

@@ -1,0 +1,44 @@
+#pragma once
+// The EXR encoder of the frames: a single-part scanline OpenEXR file (version 2), uncompressed
+// or ZIP-compressed (the OpenEXR byte reordering and delta predictor, then one zlib stream per
+// block compressed by libdeflate, as the PNG writer's), from pixels already in the file's
+// channel formats. Why our own: OIIO 2.4 with OpenEXR 3.1 spent 33 ms of CPU on a 1280x720 half
+// RGB frame with zip at zlib level 1, 23 ms of it with no compression at all (its copies through
+// the frame buffer), against a frame's ~35 ms of rendering; the file format is small and fixed
+// (openexr.com, "OpenEXR File Layout"). Other compressions (piz, rle, dwaa, b44) stay with OIIO
+// (image_writers.cpp). The bytes are a function of the pixels, the attributes and the compression.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace skyrender {
+
+enum class ExrPixelType : int { kHalf = 1, kFloat = 2 };  // the file's codes
+
+struct ExrChannel {
+  std::string name;
+  ExrPixelType type = ExrPixelType::kHalf;
+  int bytes() const { return type == ExrPixelType::kHalf ? 2 : 4; }
+};
+
+// A header attribute: its name, its OpenEXR type name ("string", "int", "float", "v3f", ...) and
+// its value's bytes in the file (little-endian).
+struct ExrAttribute {
+  std::string name, type, value;
+};
+ExrAttribute exr_string(const std::string& name, const std::string& text);
+ExrAttribute exr_int(const std::string& name, int v);
+ExrAttribute exr_float(const std::string& name, float v);
+// Float vectors: 2 -> v2f, 3 -> v3f, otherwise floatvector (OIIO's choice for such arrays).
+ExrAttribute exr_floats(const std::string& name, const std::vector<float>& v);
+
+enum class ExrCompression : int { kNone = 0, kZips = 2, kZip = 3 };  // the file's codes
+
+// pixels: width * height pixels, each the channels' values in the order of `channels`
+// (interleaved, little-endian, half or float32). The file stores the channels sorted by name
+// and the attributes sorted by name (as OpenEXR's own writer does); a later attribute of the
+// same name replaces an earlier one. Throws RunError on sizes that do not match.
+std::string encode_exr(int width, int height, const std::vector<ExrChannel>& channels, const std::vector<std::uint8_t>& pixels,
+                       const std::vector<ExrAttribute>& attributes, ExrCompression compression);
+
+}  // namespace skyrender
