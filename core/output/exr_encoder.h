@@ -2,11 +2,12 @@
 // The EXR encoder of the frames: a single-part scanline OpenEXR file (version 2), uncompressed
 // or ZIP-compressed (the OpenEXR byte reordering and delta predictor, then one zlib stream per
 // block compressed by libdeflate, as the PNG writer's), from pixels already in the file's
-// channel formats. Why our own: OIIO 2.4 with OpenEXR 3.1 spent 33 ms of CPU on a 1280x720 half
-// RGB frame with zip at zlib level 1, 23 ms of it with no compression at all (its copies through
-// the frame buffer), against a frame's ~35 ms of rendering; the file format is small and fixed
-// (openexr.com, "OpenEXR File Layout"). Other compressions (piz, rle, dwaa, b44) stay with OIIO
-// (image_writers.cpp). The bytes are a function of the pixels, the attributes and the compression.
+// channel formats. Why our own: OIIO 2.4 with OpenEXR 3.1 spent 43 ms of CPU on a 1280x720 half
+// RGB frame with zip at zlib level 1, and 25 ms with no compression at all (its copies through
+// the frame buffer); this encoder 26-30 and 8-9 ms (docs/performance.md, "Writing"). The file
+// format is small and fixed (openexr.com, "OpenEXR File Layout"). Other compressions (piz, rle,
+// dwaa, b44) stay with OIIO (image_writers.cpp). The bytes are a function of the pixels, the
+// attributes and the compression.
 #include <cstdint>
 #include <string>
 #include <vector>
