@@ -14,13 +14,11 @@
 namespace skyrender {
 namespace {
 
-constexpr float kHalfMax = 65504.0f;
-
-std::uint16_t one_to_half(float v) { return Imath::half(std::min(v / kExrUnit_cd_m2, kHalfMax)).bits(); }
+std::uint16_t one_to_half(float v) { return Imath::half(std::min(v / kExrUnit_cd_m2, kExrHalfMax)).bits(); }
 
 #ifdef SKYRENDER_HAVE_F16C_PATH
 __attribute__((target("avx,f16c"))) void to_half_f16c(const float* v, std::size_t n, std::uint16_t* out) {
-  const __m256 unit = _mm256_set1_ps(kExrUnit_cd_m2), max = _mm256_set1_ps(kHalfMax);
+  const __m256 unit = _mm256_set1_ps(kExrUnit_cd_m2), max = _mm256_set1_ps(kExrHalfMax);
   std::size_t i = 0;
   for (; i + 8 <= n; i += 8) {
     // MINPS(max, x) = max < x ? max : x, which is std::min(x, max) (a NaN x stays NaN).

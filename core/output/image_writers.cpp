@@ -52,13 +52,7 @@ void write_with_oiio(const std::string& path, const OIIO::ImageSpec& spec, OIIO:
   file.commit();
 }
 
-constexpr float kHalfMax = 65504.0f;
-
-}  // namespace
-
-namespace {
-
-// The channels of an EXR frame and its pixels in their file formats, interleaved (ExrEncoder's
+// The channels of an EXR frame and its pixels in their file formats, interleaved (encode_exr's
 // input, and OIIO's for the other compressions).
 struct ExrPixels {
   std::vector<ExrChannel> channels;
@@ -149,7 +143,7 @@ ExrPixels aov_pixels(const FrameImage& image) {
       } else {
         const Rgb& px = ch.rgb[i];
         v = ch.component == 0 ? px.r : (ch.component == 1 ? px.g : px.b);
-        if (ch.radiance) v = std::min(v / kExrUnit_cd_m2, kHalfMax);
+        if (ch.radiance) v = std::min(v / kExrUnit_cd_m2, kExrHalfMax);
       }
       const std::uint16_t bits = Imath::half(v).bits();
       std::memcpy(out, &bits, 2);

@@ -14,6 +14,7 @@ namespace skyrender {
 // 1 cd m^-2; kcd m^-2 keeps both within half's normal range. Values beyond the half range are
 // clamped to it (never Inf). The header says so ("skyrender:units", "skyrender:to_cd_m2").
 inline constexpr float kExrUnit_cd_m2 = 1000.0f;
+inline constexpr float kExrHalfMax = 65504.0f;  // the largest finite half: where EXR values clamp
 
 // compression: "zip" (the default: zlib level 1 on 16-line blocks), "zips", "piz", "none", ...
 // (docs/performance.md, "Writing": time and size of each on a rendered frame).
