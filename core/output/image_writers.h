@@ -16,7 +16,8 @@ namespace skyrender {
 inline constexpr float kExrUnit_cd_m2 = 1000.0f;
 inline constexpr float kExrHalfMax = 65504.0f;  // the largest finite half: where EXR values clamp
 
-// compression: "zip" (the default: zlib level 1 on 16-line blocks), "zips", "piz", "none", ...
+// compression: "zip" (the default: deflate level 1 on 16-line blocks, exr_encoder.h), "zips", "none"
+// (also ours), "piz", "rle", "dwaa", "b44" (through OIIO)
 // (docs/performance.md, "Writing": time and size of each on a rendered frame).
 void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression);
 

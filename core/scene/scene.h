@@ -21,7 +21,7 @@ struct OutputSettings {
   bool write_png = true;
   int width = 1280;
   int height = 720;
-  std::string exr_compression = "zip";  // lossless; zlib level 1: smaller and cheaper than piz on rendered frames (docs/performance.md)
+  std::string exr_compression = "zip";  // lossless; deflate level 1: smaller and cheaper than piz on rendered frames (docs/performance.md)
   int png_compression_level = 1;        // docs/spec/dependencies.md: level 1 + SUB filter 72 ms against 560 ms
   AovSet aovs;  // EXR layers beside the beauty (none by default: the beauty alone, R,G,B)
 };
