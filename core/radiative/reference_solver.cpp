@@ -53,6 +53,13 @@ ReferenceSolver::ReferenceSolver(const Atmosphere& atmosphere, const SolverSetti
   sources_.ground_sky = &tables_.ground_sky_irradiance;
 }
 
+RayAnswer ReferenceSolver::integrate_single_scattering(double r_m, double mu, double mu_s, double nu, double length_m,
+                                                      const RayStepObserver* observer) const {
+  LightSources single;
+  single.single_scattering = true;
+  return rays_->integrate(r_m, mu, mu_s, nu, length_m, single, false, observer);
+}
+
 RayAnswer ReferenceSolver::integrate(double r_m, double mu, double mu_s, double nu, double length_m, bool include_ground,
                                      const RayStepObserver* observer, const std::vector<double>* stops) const {
   return rays_->integrate(r_m, mu, mu_s, nu, length_m, sources_, include_ground, observer, stops);

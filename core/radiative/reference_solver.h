@@ -53,6 +53,12 @@ class ReferenceSolver {
   RayAnswer integrate(double r_m, double mu, double mu_s, double nu, double length_m, bool include_ground,
                       const RayStepObserver* observer = nullptr, const std::vector<double>* stops = nullptr) const;
   FloatSpectrum sky_irradiance_f(double r_m, double mu_s) const;
+  // integrate() with single scattering as the only source (no table of higher orders, no ground):
+  // the same steps and columns reach the observer (the march depends on the geometry, the
+  // atmosphere and the sun's shadow, not on the sources' tables), without the cost of the
+  // scattering density at every node. For builders that need a ray's columns, not its radiance.
+  RayAnswer integrate_single_scattering(double r_m, double mu, double mu_s, double nu, double length_m,
+                                        const RayStepObserver* observer) const;
 
   const Atmosphere& atmosphere() const { return atm_; }
   const ScatteringTables& tables() const { return tables_; }

@@ -94,7 +94,10 @@ FloatSpectrum single_mie_without_phase(const ReferenceSolver& solver, const Node
     previous = f;
     t_previous = t;
   };
-  const RayAnswer march = solver.integrate(n.r, n.mu, n.mu_s, n.nu, 1e30, false, &obs);
+  // The solver's steps and columns along the ray (its single-scattering march: no table reads).
+  // Named, not discarded: GCC 12 gave the discarded 64-byte-aligned RayAnswer a 16-byte-aligned
+  // slot, and the AVX2 clone's aligned stores into it faulted.
+  const RayAnswer march = solver.integrate_single_scattering(n.r, n.mu, n.mu_s, n.nu, 1e30, &obs);
   (void)march;
   const FloatSpectrum k(atm.aerosol_extinction_ground() * atm.aerosol_single_scattering_albedo() * solar_irradiance_W_m2_nm());
   return sum * k;
