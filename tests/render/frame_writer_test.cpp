@@ -1,5 +1,5 @@
 // core/render/frame_writer: the bounded queue of writes. The files written with several frames
-// in flight and two workers are byte for byte those of one frame at a time on one worker; frames
+// in flight and two or eight workers are byte for byte those of one frame at a time on one worker; frames
 // land in submission order; the caller always gets back a buffer of the frame's size; an error
 // of a write reaches the caller.
 #include <gtest/gtest.h>
@@ -59,16 +59,20 @@ TEST(FrameWriter, QueuedWritesAreTheSerialBytesAndLandInOrder) {
   constexpr int kFrames = 7;
   const std::vector<int> serial = write_all(root / "serial", kFrames, 1, 1);
   const std::vector<int> queued = write_all(root / "queued", kFrames, 3, 2);
+  // What a 16-thread render uses (sequence.cpp): 8 workers, 6 frames in flight.
+  const std::vector<int> wide = write_all(root / "wide", kFrames, 6, 8);
   std::vector<int> in_order(kFrames);
   for (int k = 0; k < kFrames; ++k) in_order[k] = k;
   EXPECT_EQ(serial, in_order);
   EXPECT_EQ(queued, in_order);
+  EXPECT_EQ(wide, in_order);
   for (int k = 0; k < kFrames; ++k)
     for (const char* ext : {".exr", ".png"}) {
       const std::string name = "f" + std::to_string(k) + ext;
-      const std::string a = bytes_of(root / "serial" / name), b = bytes_of(root / "queued" / name);
+      const std::string a = bytes_of(root / "serial" / name);
       EXPECT_FALSE(a.empty()) << name;
-      EXPECT_TRUE(a == b) << name << " differs between the serial and the queued writer";
+      for (const char* other : {"queued", "wide"})
+        EXPECT_TRUE(a == bytes_of(root / other / name)) << name << " differs between the serial and the " << other << " writer";
     }
   fs::remove_all(root);
 }
