@@ -57,7 +57,7 @@ void write_with_oiio(const std::string& path, const OIIO::ImageSpec& spec, OIIO:
 struct ExrPixels {
   std::vector<ExrChannel> channels;
   std::vector<std::uint8_t> bytes;
-  std::vector<ExrAttribute> attributes;  // beyond the metadata: what the channels mean
+  Metadata notes;  // beyond the caller's metadata: what the channels mean
 };
 
 ExrPixels beauty_pixels(const FrameImage& image) {
@@ -124,10 +124,10 @@ ExrPixels aov_pixels(const FrameImage& image) {
     p.channels.push_back({ch.name, ch.float32 ? ExrPixelType::kFloat : ExrPixelType::kHalf});
     pixel_bytes += ch.float32 ? 4 : 2;
   }
-  p.attributes = {exr_string("skyrender:aov_identity", "R,G,B = object * transmittance + inscatter on every pixel; sky: object 0, "
-                                                       "transmittance 0, inscatter the sky radiance")};
-  if (!a.depth_m.empty()) p.attributes.push_back(exr_string("skyrender:aov_Z", "m along the view ray to the hit, float32; +inf for sky"));
-  if (!a.hit.empty()) p.attributes.push_back(exr_string("skyrender:aov_hit", "0 sky, 1 terrain, 2 ground sphere"));
+  p.notes = {{"skyrender:aov_identity", std::string("R,G,B = object * transmittance + inscatter on every pixel; sky: object 0, "
+                                                    "transmittance 0, inscatter the sky radiance")}};
+  if (!a.depth_m.empty()) p.notes.push_back({"skyrender:aov_Z", std::string("m along the view ray to the hit, float32; +inf for sky")});
+  if (!a.hit.empty()) p.notes.push_back({"skyrender:aov_hit", std::string("0 sky, 1 terrain, 2 ground sphere")});
   p.bytes.resize(n * pixel_bytes);
   std::size_t offset = 0;
   for (const Channel& ch : channels) {
@@ -153,18 +153,26 @@ ExrPixels aov_pixels(const FrameImage& image) {
   return p;
 }
 
-// The frame's header attributes: what the numbers are, then the metadata (whose names may
-// replace them).
-std::vector<ExrAttribute> frame_attributes(const Metadata& metadata, const std::vector<ExrAttribute>& layers) {
-  std::vector<ExrAttribute> a = {exr_string("skyrender:colorspace", "lin_rec709 (scene-linear Rec.709 primaries, D65)"),
-                                 exr_string("skyrender:units", "kcd/m^2"), exr_float("skyrender:to_cd_m2", kExrUnit_cd_m2)};
+// The frame's header: what the numbers are, the caller's metadata (whose names may replace
+// them), then the layers' notes; one list for both writers.
+Metadata exr_metadata(const Metadata& metadata, const Metadata& notes) {
+  Metadata all = {{"skyrender:colorspace", std::string("lin_rec709 (scene-linear Rec.709 primaries, D65)")},
+                  {"skyrender:units", std::string("kcd/m^2")},
+                  {"skyrender:to_cd_m2", kExrUnit_cd_m2}};
+  all.insert(all.end(), metadata.begin(), metadata.end());
+  all.insert(all.end(), notes.begin(), notes.end());
+  return all;
+}
+
+// The same as the encoder's typed attributes.
+std::vector<ExrAttribute> exr_attributes(const Metadata& metadata) {
+  std::vector<ExrAttribute> a;
   for (const MetadataValue& m : metadata) {
     if (const auto* s = std::get_if<std::string>(&m.value)) a.push_back(exr_string(m.name, *s));
     else if (const auto* i = std::get_if<int>(&m.value)) a.push_back(exr_int(m.name, *i));
     else if (const auto* f = std::get_if<float>(&m.value)) a.push_back(exr_float(m.name, *f));
     else a.push_back(exr_floats(m.name, std::get<std::vector<float>>(m.value)));
   }
-  a.insert(a.end(), layers.begin(), layers.end());
   return a;
 }
 
@@ -183,11 +191,7 @@ void write_exr_with_oiio(const std::string& path, int width, int height, const E
   // OIIO stamps the wall-clock time into "DateTime" unless one is given; an empty one keeps the
   // bytes of a frame a function of its inputs alone.
   spec.attribute("DateTime", "");
-  spec.attribute("skyrender:colorspace", "lin_rec709 (scene-linear Rec.709 primaries, D65)");
-  spec.attribute("skyrender:units", "kcd/m^2");
-  spec.attribute("skyrender:to_cd_m2", kExrUnit_cd_m2);
-  apply_metadata(spec, metadata, false);
-  for (const ExrAttribute& a : p.attributes) spec.attribute(a.name, a.value);  // the layers' notes: strings
+  apply_metadata(spec, exr_metadata(metadata, p.notes), false);
   // The pixels go to OIIO in the file's own packed layout (per-channel formats): its conversion of
   // a float buffer to per-channel formats costs ~0.5 s a 1280x720 frame.
   const bool mixed = std::any_of(p.channels.begin(), p.channels.end(), [](const ExrChannel& c) { return c.type != ExrPixelType::kHalf; });
@@ -198,18 +202,17 @@ void write_exr_with_oiio(const std::string& path, int width, int height, const E
 
 void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression) {
   const ExrPixels p = image.aovs.any() ? aov_pixels(image) : beauty_pixels(image);
-  // none, zip and zips: our encoder (exr_encoder.h); zip and zips at zlib level 1, on rendered
-  // frames 0.6 of the CPU of the default level 6 for a file 1.4x bigger, still a third of piz's
-  // (docs/performance.md, "Writing").
-  const ExrCompression* own = nullptr;
+  // none, zip and zips: our encoder (exr_encoder.h); zip and zips at deflate level 1, on rendered
+  // frames smaller and cheaper than piz (docs/performance.md, "Writing"). The others: OIIO's.
   static const std::map<std::string, ExrCompression> kOwn = {
       {"none", ExrCompression::kNone}, {"zip", ExrCompression::kZip}, {"zips", ExrCompression::kZips}};
-  if (const auto it = kOwn.find(compression); it != kOwn.end()) own = &it->second;
-  if (!own) {
+  const auto own = kOwn.find(compression);
+  if (own == kOwn.end()) {
     write_exr_with_oiio(path, image.width, image.height, p, metadata, compression);
     return;
   }
-  write_file_atomically(path, encode_exr(image.width, image.height, p.channels, p.bytes, frame_attributes(metadata, p.attributes), *own));
+  write_file_atomically(path, encode_exr(image.width, image.height, p.channels, p.bytes, exr_attributes(exr_metadata(metadata, p.notes)),
+                                         own->second));
 }
 
 FrameImage read_image(const std::string& path, Metadata* metadata) {

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <iterator>
 
+#include "core/common/binary_file_reader.h"
 #include "core/common/error.h"
 #include "core/common/math_constants.h"
 
@@ -26,36 +26,12 @@ void put_vector(std::string& out, const std::vector<T>& v) {
   out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
 }
 
-// Reads a file from its current position, `left` bytes to its end, straight into the tables'
-// vectors (86 MB at the default sizes: no copy of the file's bytes on the way).
-struct Reader {
-  std::FILE* file;
-  std::uintmax_t left;
-  const std::string& origin;
-  void take(void* p, std::size_t n) {
-    if (n > left || std::fread(p, 1, n, file) != n) throw InputError(origin + ": truncated scattering-table file");
-    left -= n;
-  }
-  template <class T>
-  T get() {
-    T v;
-    take(&v, sizeof(T));
-    return v;
-  }
-  // A vector whose element count n was read already.
-  template <class T>
-  std::vector<T> get_elements(std::uint64_t n, std::size_t expected) {
-    if (n != expected) throw InputError(origin + ": scattering-table file has a table of unexpected size");
-    if (n > left / sizeof(T)) throw InputError(origin + ": truncated scattering-table file");
-    std::vector<T> v(n);
-    take(static_cast<void*>(v.data()), n * sizeof(T));
-    return v;
-  }
-  template <class T>
-  std::vector<T> get_vector(std::size_t expected) {
-    return get_elements<T>(get<std::uint64_t>(), expected);
-  }
-};
+// A table whose element count n was read: the count the sizes give, then the values.
+template <class T>
+std::vector<T> get_table(BinaryFileReader& in, std::uint64_t n, std::size_t expected) {
+  if (n != expected) throw InputError(in.origin() + ": scattering-table file has a table of unexpected size");
+  return in.get_vector<T>(n);
+}
 
 }  // namespace
 
@@ -174,26 +150,25 @@ std::string ScatteringTables::serialize() const {
   return out;
 }
 
-ScatteringTables ScatteringTables::read(std::FILE* file, std::uintmax_t size, const std::string& origin) {
-  Reader in{file, size, origin};
+ScatteringTables ScatteringTables::read(BinaryFileReader& in) {
   char magic[sizeof(kMagic)];
   in.take(magic, sizeof magic);
   if (std::memcmp(magic, kMagic, sizeof(kMagic)) != 0)
-    throw InputError(origin + ": not a skyrender scattering-table file (bad magic)");
+    throw InputError(in.origin() + ": not a skyrender scattering-table file (bad magic)");
   ScatteringTables t;
   t.sizes = in.get<TableSizes>();
   t.orders = in.get<std::int32_t>();
   const TableSizes& n = t.sizes;
   if (n.r < 2 || n.mu_s < 2 || n.mu < 2 || n.phi < 2 || n.r > 4096 || n.mu_s > 4096 || n.mu > 4096 || n.phi > 4096)
-    throw InputError(origin + ": scattering-table file has implausible sizes");
+    throw InputError(in.origin() + ": scattering-table file has implausible sizes");
   const std::size_t nodes = static_cast<std::size_t>(n.r) * n.mu_s;
   // Tables of single scattering alone have no moments and no A_M.
   const auto m = in.get<std::uint64_t>();
-  t.moments = in.get_elements<RadianceMoments>(m, m == 0 ? 0 : nodes);
-  t.aerosol = in.get_vector<FloatSpectrum>(m == 0 ? 0 : nodes * n.mu * n.phi);
-  t.sky_irradiance = in.get_vector<FloatSpectrum>(nodes);
-  t.ground_sky_irradiance = in.get_vector<FloatSpectrum>(n.mu_s);
-  if (in.left != 0) throw InputError(origin + ": scattering-table file has trailing bytes");
+  t.moments = get_table<RadianceMoments>(in, m, m == 0 ? 0 : nodes);
+  t.aerosol = get_table<FloatSpectrum>(in, in.get<std::uint64_t>(), m == 0 ? 0 : nodes * n.mu * n.phi);
+  t.sky_irradiance = get_table<FloatSpectrum>(in, in.get<std::uint64_t>(), nodes);
+  t.ground_sky_irradiance = get_table<FloatSpectrum>(in, in.get<std::uint64_t>(), n.mu_s);
+  if (in.left() != 0) throw InputError(in.origin() + ": scattering-table file has trailing bytes");
   return t;
 }
 

@@ -18,7 +18,6 @@
 //   J_ms = beta_R(z) 3/(16 pi) (m0 + w^T M w) + beta_a,sca(z) A_M
 // with the exact density profiles, so the tables only hold smooth functions of r.
 #include <cstdint>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -26,6 +25,8 @@
 #include "core/radiative/float_spectrum.h"
 
 namespace skyrender {
+
+class BinaryFileReader;
 
 // Sizes of the tables and of the direction quadrature (multiplied by the resolution scale).
 struct TableSizes {
@@ -94,10 +95,10 @@ struct ScatteringTables {
   bool has_multiple_scattering() const { return !moments.empty(); }
 
   std::string serialize() const;
-  // The tables serialize() wrote, read from `file` at its current position, `size` bytes before
-  // its end, straight into the vectors. Throws InputError (naming `origin`) when those bytes are
-  // not tables of the sizes they state, are truncated or are followed by more.
-  static ScatteringTables read(std::FILE* file, std::uintmax_t size, const std::string& origin);
+  // The tables serialize() wrote, read from `in`'s position to the end of its file, straight into
+  // the vectors. Throws InputError (naming the file) when those bytes are not tables of the sizes
+  // they state, are truncated or are followed by more.
+  static ScatteringTables read(BinaryFileReader& in);
 };
 
 }  // namespace skyrender

@@ -3,9 +3,9 @@
 #include <cinttypes>
 #include <cstdio>
 #include <cstring>
-#include <memory>
 
 #include "core/common/atomic_file.h"
+#include "core/common/binary_file_reader.h"
 #include "core/common/error.h"
 #include "core/common/fnv1a.h"
 #include "core/common/text.h"
@@ -52,18 +52,15 @@ std::filesystem::path scattering_cache_file(const std::filesystem::path& dir, co
 std::optional<ScatteringTables> load_cached_tables(const std::filesystem::path& dir, const std::string& key) {
   const std::filesystem::path file = scattering_cache_file(dir, key);
   std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  if (ec) return std::nullopt;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.string().c_str(), "rb"), &std::fclose);
-  if (!f) return std::nullopt;
-  // The file: the key's length, the key, then the tables (store_cached_tables).
-  std::uint64_t n = 0;
-  if (size < sizeof n || std::fread(&n, 1, sizeof n, f.get()) != sizeof n || n != key.size() || size - sizeof n < n)
-    return std::nullopt;
-  std::string stored(n, '\0');
-  if (std::fread(stored.data(), 1, n, f.get()) != n || stored != key) return std::nullopt;
+  if (!std::filesystem::exists(file, ec)) return std::nullopt;
   try {
-    return ScatteringTables::read(f.get(), size - sizeof n - n, file.string());
+    // The file: the key's length, the key, then the tables (store_cached_tables).
+    BinaryFileReader in(file, "scattering-table file");
+    if (in.get<std::uint64_t>() != key.size()) return std::nullopt;
+    std::string stored(key.size(), '\0');
+    in.take(stored.data(), stored.size());
+    if (stored != key) return std::nullopt;
+    return ScatteringTables::read(in);
   } catch (const InputError&) {
     return std::nullopt;  // corrupt or foreign: recompute and overwrite
   }

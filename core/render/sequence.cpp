@@ -285,16 +285,12 @@ LoopTimes render_frames(const SequenceWorld& w, const SequenceOptions& options, 
   if (aovs.any()) image.allocate_aovs(aovs.depth, aovs.transmittance, aovs.inscatter, aovs.object, aovs.hit);
   const int exr_channels = 3 + (aovs.depth ? 1 : 0) + 3 * ((aovs.transmittance ? 1 : 0) + (aovs.inscatter ? 1 : 0) + (aovs.object ? 1 : 0)) +
                            (aovs.hit ? 1 : 0);
-  // Writer workers: two, or half the render threads where that is more, and frames in flight
-  // enough to keep them busy (two jobs a frame). Why: a frame's EXR and PNG take ~50 ms of CPU at
-  // 1280x720 (docs/performance.md, "Writing"), while its rendering spreads over every thread: two
-  // workers keep up with two threads, but would cap a 16-thread job at ~35 frames/s. With two
-  // threads this is the writer's default (2 workers, 3 frames). The bytes do not depend on either
-  // count (frame_writer_tests).
+  // The writer sized for the render's threads (FrameWriter::workers_for); the bytes do not depend
+  // on it (frame_writer_tests).
   const int render_threads = static_cast<int>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
-  const int write_workers = std::max(FrameWriter::kDefaultWorkers, render_threads / 2);
+  const int write_workers = FrameWriter::workers_for(render_threads);
   FrameWriter writer(scene.output, w.encoder, w.exposure_scale, scene.colour.display + " / " + scene.colour.view,
-                     write_workers / 2 + 2, write_workers);
+                     FrameWriter::depth_for(write_workers), write_workers);
   LoopTimes loop;
   loop.start = Clock::now();
   auto last_log_write = Clock::now();

@@ -59,7 +59,7 @@ TEST(FrameWriter, QueuedWritesAreTheSerialBytesAndLandInOrder) {
   constexpr int kFrames = 7;
   const std::vector<int> serial = write_all(root / "serial", kFrames, 1, 1);
   const std::vector<int> queued = write_all(root / "queued", kFrames, 3, 2);
-  // What a 16-thread render uses (sequence.cpp): 8 workers, 6 frames in flight.
+  // What a 16-thread render uses (FrameWriter::workers_for, depth_for): 8 workers, 6 frames in flight.
   const std::vector<int> wide = write_all(root / "wide", kFrames, 6, 8);
   std::vector<int> in_order(kFrames);
   for (int k = 0; k < kFrames; ++k) in_order[k] = k;

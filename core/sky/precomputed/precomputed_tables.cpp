@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
-#include <memory>
 
 #include <tbb/parallel_for.h>
 
+#include "core/common/binary_file_reader.h"
 #include "core/common/error.h"
 #include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
@@ -182,36 +181,18 @@ std::string PrecomputedTables::serialize(const std::string& key) const {
 }
 
 PrecomputedTables PrecomputedTables::read(const std::filesystem::path& file, const std::string& key) {
-  const std::string origin = file.string();
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(origin.c_str(), "rb"), &std::fclose);
-  if (!f) throw InputError(origin + ": cannot open precomputed tables");
-  auto take = [&](void* p, std::size_t n) {
-    if (std::fread(p, 1, n, f.get()) != n) throw InputError(origin + ": truncated precomputed tables");
-  };
-  std::error_code ec;
-  const std::uintmax_t size = std::filesystem::file_size(file, ec);
-  if (ec) throw InputError(origin + ": cannot read precomputed tables");
+  BinaryFileReader in(file, "precomputed tables");
   char magic[8];
-  take(magic, sizeof magic);
-  if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw InputError(origin + ": not precomputed tables");
-  std::uint64_t key_size = 0;
-  take(&key_size, sizeof key_size);
-  if (key_size != key.size()) throw InputError(origin + ": precomputed tables of other inputs");
+  in.take(magic, sizeof magic);
+  if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw InputError(in.origin() + ": not precomputed tables");
+  const auto key_size = in.get<std::uint64_t>();
+  if (key_size != key.size()) throw InputError(in.origin() + ": precomputed tables of other inputs");
   std::string stored(key_size, '\0');
-  take(stored.data(), key_size);
-  if (stored != key) throw InputError(origin + ": precomputed tables of other inputs");
-  std::uintmax_t at = sizeof magic + sizeof key_size + key_size;
+  in.take(stored.data(), key_size);
+  if (stored != key) throw InputError(in.origin() + ": precomputed tables of other inputs");
   PrecomputedTables t;
-  for (std::vector<float>* v : {&t.air, &t.ground}) {
-    std::uint64_t n = 0;
-    take(&n, sizeof n);
-    at += sizeof n;
-    if (n > (size - at) / sizeof(float)) throw InputError(origin + ": truncated precomputed tables");
-    v->resize(n);
-    take(v->data(), n * sizeof(float));
-    at += n * sizeof(float);
-  }
-  if (at != size) throw InputError(origin + ": trailing bytes after the precomputed tables");
+  for (std::vector<float>* v : {&t.air, &t.ground}) *v = in.get_vector<float>(in.get<std::uint64_t>());
+  if (in.left() != 0) throw InputError(in.origin() + ": trailing bytes after the precomputed tables");
   return t;
 }
 
