@@ -70,23 +70,24 @@ void BM_ExactSkyRadiance(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactSkyRadiance)->Unit(benchmark::kMicrosecond);
 
-// The per-frame view table (ReferenceModel::prepare for new conditions, solver already built).
-void BM_PrepareFrame(benchmark::State& state) {
-  AtmosphereParameters p;
-  ReferenceModel m(p, ReferenceModelSettings{});
+// The whole view table of a new observer (every node; a frame computes only the nodes it reads:
+// BM_FrameInMotion/reference of render_bench), solver already built.
+void BM_ViewTableFill(benchmark::State& state) {
+  ViewTable table(solver(), 1000.0, 40.0 * kDegToRad);
   double sun = 40.0;
-  m.prepare({1000.0, sun * kDegToRad});
   for (auto _ : state) {
     sun += 0.01;
-    m.prepare({1000.0, sun * kDegToRad});
+    table.move_observer(1000.0, sun * kDegToRad);
+    table.fill();
   }
 }
-BENCHMARK(BM_PrepareFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ViewTableFill)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Per-pixel reads after prepare(): sky radiance and a segment, single thread.
 void BM_PixelSkyRadiance(benchmark::State& state) {
   static ReferenceModel m(AtmosphereParameters{}, ReferenceModelSettings{});
   m.prepare({1000.0, 40 * kDegToRad});
+  m.view_table().fill();  // reads, not the nodes' first computation
   int i = 0;
   for (auto _ : state) {
     const double th = (i % 1000) * 0.00314, ph = (i / 1000 % 100) * 0.0628;
@@ -99,6 +100,7 @@ BENCHMARK(BM_PixelSkyRadiance)->Unit(benchmark::kNanosecond);
 void BM_PixelSegment(benchmark::State& state) {
   static ReferenceModel m(AtmosphereParameters{}, ReferenceModelSettings{});
   m.prepare({1000.0, 40 * kDegToRad});
+  m.view_table().fill();
   int i = 0;
   for (auto _ : state) {
     const double th = 1.5 + (i % 1000) * 0.0005, ph = (i / 1000 % 100) * 0.0628;

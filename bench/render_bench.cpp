@@ -9,6 +9,10 @@
 //   BM_Frame/model/threads      ray cast + shade of a whole frame with each model (shadows on),
 //                               counters raycast_ms and shade_ms; ratio to `none` from one run
 //                               (on a shared machine compare the CPU column of /1: all the work)
+//   BM_FrameInMotion/model/threads  the same, each iteration the next frame of the flight (its
+//                               altitude and sun change every frame): what a flight pays per frame
+//                               for the model's per-frame set-up (against BM_Frame: the set-up
+//                               alone); counter nodes (reference: view-table nodes computed a frame)
 //   BM_WriteExr/compression     the EXR writer on the demo's first frame (thesis), one thread
 //   BM_DisplayEncode/table|exact the display encode (core/output/display_encoder.h), one thread
 //   BM_WritePng/level           the PNG writer of its display values (libdeflate)
@@ -33,6 +37,7 @@
 #include "core/render/frame_renderer.h"
 #include "core/scene/flight_path.h"
 #include "core/shade/reference_lighting.h"
+#include "core/sky/reference/reference_model.h"
 #include "raytrace/embree_scene.h"
 
 namespace sr = skyrender;
@@ -48,6 +53,8 @@ struct Fixture {
   sr::FrameSetup setup;
   std::vector<sr::RayBatch> packets;  // the primary rays, 4x4 blocks in row-major block order
 
+  std::vector<sr::FrameSetup> flight_setups;  // every frame of the flight, in order
+
   Fixture() {
     scene = sr::load_scene(std::string(SKYRENDER_SOURCE_DIR) + "/configs/bench/frame.yaml");
     terrain = sr::make_fbm_heightfield(scene.terrain.fbm);
@@ -56,6 +63,10 @@ struct Fixture {
     lighting = std::make_unique<sr::Lighting>(sr::make_reference_lighting(scene.atmosphere, sr::default_cache_dir()));
     const sr::FlightPath flight(scene.flight, scene.sun);
     setup = sr::make_frame_setup(flight.pose(0.0), scene.camera.vertical_fov_deg, flight.sun(0.0));
+    for (int k = 0; k < scene.frame_count(); ++k) {
+      const double t = scene.frame_time_s(k);
+      flight_setups.push_back(sr::make_frame_setup(flight.pose(t), scene.camera.vertical_fov_deg, flight.sun(t)));
+    }
     const sr::PinholeCamera cam(setup.pose, setup.vertical_fov_deg, kWidth, kHeight);
     const glm::dvec3 o = setup.pose.position_world;
     for (int by = 0; by < kHeight; by += 4)
@@ -172,6 +183,36 @@ void BM_Frame(benchmark::State& state, const std::string& model_name) {
   state.counters["shade_ms"] = shade_ms / double(state.iterations());
 }
 
+// Frame after frame of the flight: every frame's altitude and sun differ from the last one's.
+void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
+  Fixture& f = fixture();
+  sr::FrameRenderer renderer(Fixture::kWidth, Fixture::kHeight, &f.terrain, f.tracer.get(), *f.lighting, true, sr::Rgb(0.1f));
+  sr::ModelBuildOptions build;
+  build.atmosphere = f.scene.atmosphere;
+  std::unique_ptr<sr::AtmosphereModel> model;
+  try {
+    model = sr::make_model(model_name, build);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    return;
+  }
+  sr::FrameImage image;
+  renderer.render(f.flight_setups.back(), *model, image);  // warm-up: tables built or loaded
+  const auto* reference = dynamic_cast<const sr::ReferenceModel*>(model.get());
+  double raycast_ms = 0, shade_ms = 0, nodes = 0;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const sr::FrameTimes t = renderer.render(f.flight_setups[k++ % f.flight_setups.size()], *model, image);
+    raycast_ms += t.raycast_ms, shade_ms += t.shade_ms;
+    if (reference) nodes += double(reference->view_table().nodes_computed());
+    state.SetIterationTime((t.raycast_ms + t.shade_ms) / 1000.0);
+  }
+  state.counters["raycast_ms"] = raycast_ms / double(state.iterations());
+  state.counters["shade_ms"] = shade_ms / double(state.iterations());
+  if (reference) state.counters["nodes"] = nodes / double(state.iterations());
+}
+
 // The demo's first frame rendered with `thesis` (what a flight writes), for the writers.
 const sr::FrameImage& rendered_frame() {
   static const sr::FrameImage image = [] {
@@ -237,7 +278,11 @@ BENCHMARK_CAPTURE(BM_Frame, nielsen, std::string("nielsen"))->Arg(1)->Arg(2)->Un
 BENCHMARK_CAPTURE(BM_Frame, preetham, std::string("preetham"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_Frame, thesis, std::string("thesis"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_Frame, precomputed, std::string("precomputed"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
-BENCHMARK_CAPTURE(BM_Frame, reference, std::string("reference"))->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_Frame, reference, std::string("reference"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_FrameInMotion, none, std::string("none"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_FrameInMotion, thesis, std::string("thesis"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_FrameInMotion, precomputed, std::string("precomputed"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK_CAPTURE(BM_FrameInMotion, reference, std::string("reference"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_WriteExr, none, std::string("none"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WriteExr, rle, std::string("rle"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WriteExr, zips, std::string("zips"))->Unit(benchmark::kMillisecond);

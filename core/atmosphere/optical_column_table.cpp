@@ -13,19 +13,11 @@ OpticalColumnTable::OpticalColumnTable(double ground_radius_m, double top_radius
       mu_size_(mu_size),
       r_size_(r_size),
       exact_(std::move(exact)),
-      rows_(std::make_unique<Row[]>(static_cast<std::size_t>(r_size))),
+      rows_(static_cast<std::size_t>(r_size)),
       nodes_(static_cast<std::size_t>(mu_size) * static_cast<std::size_t>(r_size)) {}
 
 const OpticalColumns* OpticalColumnTable::row(int ir) const {
-  Row& row = rows_[static_cast<std::size_t>(ir)];
-  // The flag first (acquire: a reader that sees it set sees the row's nodes); call_once makes the
-  // first readers of a row wait for the one that computes it.
-  if (!row.ready.load(std::memory_order_acquire)) {
-    std::call_once(row.once, [&] {
-      fill_row(ir);
-      row.ready.store(true, std::memory_order_release);
-    });
-  }
+  rows_.ensure(static_cast<std::size_t>(ir), [&] { fill_row(ir); });
   return nodes_.data() + static_cast<std::size_t>(ir) * mu_size_;
 }
 

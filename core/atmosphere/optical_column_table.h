@@ -6,13 +6,11 @@
 //   x_r  = rho / H,                    rho = sqrt(r^2 - R_g^2), H = sqrt(R_t^2 - R_g^2);
 //   x_mu = (d - d_min) / (d_max - d_min), d the distance to the top, d_min = R_t - r, d_max = rho + H.
 // Columns do not depend on wavelength or turbidity, so one table serves all of them.
-#include <atomic>
 #include <functional>
-#include <memory>
-#include <mutex>
 #include <vector>
 
 #include "core/atmosphere/optical_columns.h"
+#include "core/common/once_each.h"
 
 namespace skyrender {
 
@@ -36,15 +34,11 @@ class OpticalColumnTable {
   int r_size() const { return r_size_; }
 
  private:
-  struct Row {
-    std::once_flag once;
-    std::atomic<bool> ready{false};
-  };
   double Rg_, Rt_, H_;
   int mu_size_, r_size_;
   std::function<OpticalColumns(double, double)> exact_;
-  std::unique_ptr<Row[]> rows_;
-  mutable std::vector<OpticalColumns> nodes_;  // [r][mu]; molecular and aerosol as logarithms; a row once its Row is ready
+  OnceEach rows_;  // which rows are computed
+  mutable std::vector<OpticalColumns> nodes_;  // [r][mu]; molecular and aerosol as logarithms; a row once rows_ has it
 
   // The nodes of row ir, computed if they are not yet.
   const OpticalColumns* row(int ir) const;

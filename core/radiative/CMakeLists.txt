@@ -1,7 +1,7 @@
 # The spectral multiple-scattering solver of the reference atmosphere (sr_radiative); the model
 # that answers with it is core/sky/reference/.
 add_library(sr_radiative STATIC scattering_tables.cpp ray_integrator.cpp multiple_scattering.cpp table_cache.cpp
-                                reference_solver.cpp view_table.cpp)
+                                reference_solver.cpp rgb_collapse.cpp view_table.cpp)
 target_link_libraries(sr_radiative PUBLIC sr_atmosphere sr_spectral sr_common TBB::tbb glm::glm PRIVATE skyrender_warnings)
 # Floating-point traps are never enabled in skyrender; without -fno-trapping-math GCC will not
 # if-convert the clamps of the 48-wide spectral loops (exp_neg), so they would not vectorise.

@@ -6,8 +6,8 @@
 #include <tbb/parallel_for.h>
 
 #include "core/common/math_constants.h"
+#include "core/radiative/spectral_clones.h"
 #include "core/spectral/gamut.h"
-#include "core/spectral/spectral_data.h"
 
 namespace skyrender {
 namespace {
@@ -22,18 +22,7 @@ double unwarp(double y) {
   return (1.6 - std::sqrt(std::max(0.0, 2.56 - 2.4 * y))) / 1.2;
 }
 
-const Rgb& sun_rgb() {
-  static const Rgb c = spectrum_to_rgb(solar_irradiance_W_m2_nm());
-  return c;
-}
-
 }  // namespace
-
-Rgb rgb_transmittance(const Spectrum& transmittance) {
-  const Rgb c = spectrum_to_rgb(transmittance * solar_irradiance_W_m2_nm());
-  const Rgb& w = sun_rgb();
-  return {std::clamp(c.r / w.r, 0.0f, 1.0f), std::clamp(c.g / w.g, 0.0f, 1.0f), std::clamp(c.b / w.b, 0.0f, 1.0f)};
-}
 
 double ViewTable::zenith_of_row(int row) const {
   if (row < n_.sky_zenith) return theta_h_ * warp(static_cast<double>(row) / (n_.sky_zenith - 1));
@@ -42,69 +31,94 @@ double ViewTable::zenith_of_row(int row) const {
 }
 
 ViewTable::ViewTable(const ReferenceSolver& solver, double altitude_m, double sun_zenith_rad, const ViewTableSizes& sizes)
-    : n_(sizes) {
-  const Atmosphere& atm = solver.atmosphere();
+    : solver_(solver),
+      n_(sizes),
+      rayleigh_(solver.atmosphere().rayleigh_scattering_ground()),
+      aerosol_extinction_(solver.atmosphere().aerosol_extinction_ground()),
+      ozone_(solver.atmosphere().ozone_absorption_peak()) {
+  const std::size_t nodes = static_cast<std::size_t>(n_.sky_zenith + n_.ground_zenith) * n_.azimuth;
+  computed_ = OnceEach(nodes);
+  nodes_.resize(nodes);
+  inscatter_.resize(nodes * n_.distances);
+  depth_.resize(nodes * n_.distances);
+  move_observer(altitude_m, sun_zenith_rad);
+}
+
+void ViewTable::move_observer(double altitude_m, double sun_zenith_rad) {
+  const Atmosphere& atm = solver_.atmosphere();
   r_m_ = std::clamp(atm.ground_radius_m() + altitude_m, atm.ground_radius_m(), atm.top_radius_m());
   mu_s_ = std::cos(sun_zenith_rad);
+  sin_s_ = std::sqrt(std::max(0.0, 1.0 - mu_s_ * mu_s_));
   const double q = atm.ground_radius_m() / r_m_;
   mu_h_ = -std::sqrt(std::max(0.0, 1.0 - q * q));
   theta_h_ = std::acos(mu_h_);
-  const int rows = n_.sky_zenith + n_.ground_zenith;
-  nodes_.resize(static_cast<std::size_t>(rows) * n_.azimuth);
-  inscatter_.resize(nodes_.size() * n_.distances);
-  depth_.resize(nodes_.size() * n_.distances);
-  const double ss = std::sqrt(std::max(0.0, 1.0 - mu_s_ * mu_s_));
+  computed_.reset();
+}
 
-  // Every node independent: deterministic under any scheduling.
+void ViewTable::fill() const {
   tbb::parallel_for(std::size_t{0}, nodes_.size(), [&](std::size_t idx) {
-    const int row = static_cast<int>(idx / n_.azimuth), col = static_cast<int>(idx % n_.azimuth);
-    double mu = std::cos(zenith_of_row(row));
-    if (row == n_.sky_zenith - 1) mu = mu_h_ + kHorizonOffset;
-    if (row == n_.sky_zenith) mu = mu_h_ - kHorizonOffset;
-    mu = std::clamp(mu, -1.0, 1.0);
-    const double phi = kPi * col / (n_.azimuth - 1);
-    const double nu = mu * mu_s_ + std::sqrt(std::max(0.0, 1.0 - mu * mu)) * ss * std::cos(phi);
-    const double D = solver.atmosphere().distance_to_boundary_m(r_m_, mu);
-
-    // Record the cumulative in-scatter and columns at the ray's intervals, then resample.
-    std::vector<double> ts = {0.0};
-    std::vector<FloatSpectrum> ss_in = {FloatSpectrum(0.0f)};
-    std::vector<OpticalColumns> cols = {OpticalColumns{}};
-    const RayStepObserver obs = [&](double t, const FloatSpectrum& s, const OpticalColumns& c) {
-      ts.push_back(t);
-      ss_in.push_back(s);
-      cols.push_back(c);
-    };
-    // The segment (no ground) and the full sky radiance (with the ground) share the march, whose
-    // intervals end at the table's distances (so these are exact, not interpolated).
-    std::vector<double> stops(n_.distances);
-    for (int di = 0; di < n_.distances; ++di) stops[di] = D * std::pow(static_cast<double>(di) / (n_.distances - 1), 2);
-    const RayAnswer full = solver.integrate(r_m_, mu, mu_s_, nu, 1e30, true, &obs, &stops);
-    // Twilight spectra can lie outside the Rec.709 triangle (deep red toward the set sun: a
-    // negative blue); desaturated into it at constant luminance (core/spectral/gamut.h), as the thesis sky is.
-    nodes_[idx].radiance = desaturate_into_gamut(spectrum_to_rgb(full.inscatter.to_spectrum()));
-    nodes_[idx].length_m = static_cast<float>(D);
-    std::size_t k = 0;
-    for (int di = 0; di < n_.distances; ++di) {
-      const double d = stops[di];
-      while (k + 2 < ts.size() && ts[k + 1] < d) ++k;
-      Spectrum s, tau;
-      if (ts.size() < 2 || d >= ts.back()) {
-        s = ss_in.back().to_spectrum();
-        tau = atm.optical_depth(cols.back());
-        if (d > ts.back()) tau = atm.optical_depth(r_m_, mu, d);  // the march stopped: opaque beyond
-      } else {
-        // Linear between the recorded interval ends (their spacing follows the integrand).
-        const double f = (d - ts[k]) / std::max(ts[k + 1] - ts[k], 1e-9);
-        s = ss_in[k].to_spectrum() * (1.0 - f) + ss_in[k + 1].to_spectrum() * f;
-        tau = atm.optical_depth(cols[k]) * (1.0 - f) + atm.optical_depth(cols[k + 1]) * f;
-      }
-      const Rgb t = rgb_transmittance(exp(tau * -1.0));
-      const std::size_t o = idx * n_.distances + di;
-      inscatter_[o] = desaturate_into_gamut(spectrum_to_rgb(s));
-      depth_[o] = {-std::log(std::max(t.r, 1e-30f)), -std::log(std::max(t.g, 1e-30f)), -std::log(std::max(t.b, 1e-30f))};
-    }
+    computed_.ensure(idx, [&] { compute_node(idx); });
   });
+}
+
+std::size_t ViewTable::ready(int row, int col) const {
+  const std::size_t idx = static_cast<std::size_t>(row) * n_.azimuth + col;
+  computed_.ensure(idx, [&] { compute_node(idx); });
+  return idx;
+}
+
+SKYRENDER_SPECTRAL_CLONES
+void ViewTable::store(std::size_t idx, int di, const FloatSpectrum& inscatter, const OpticalColumns& c) const {
+  const float m = static_cast<float>(c.molecular_m), a = static_cast<float>(c.aerosol_m), o = static_cast<float>(c.ozone_m);
+  FloatSpectrum transmittance;
+  for (std::size_t i = 0; i < kSpectrumSamples; ++i)
+    transmittance.v[i] = exp_neg(rayleigh_.v[i] * m + aerosol_extinction_.v[i] * a + ozone_.v[i] * o);
+  const Rgb t = rgb_transmittance_f(transmittance);
+  const std::size_t k = idx * n_.distances + di;
+  // Twilight spectra can lie outside the Rec.709 triangle (deep red toward the set sun: a
+  // negative blue); desaturated into it at constant luminance (core/spectral/gamut.h), as the thesis sky is.
+  inscatter_[k] = desaturate_into_gamut(rgb_radiance_f(inscatter));
+  depth_[k] = {-std::log(std::max(t.r, 1e-30f)), -std::log(std::max(t.g, 1e-30f)), -std::log(std::max(t.b, 1e-30f))};
+}
+
+void ViewTable::compute_node(std::size_t idx) const {
+  const Atmosphere& atm = solver_.atmosphere();
+  const int row = static_cast<int>(idx / n_.azimuth), col = static_cast<int>(idx % n_.azimuth);
+  double mu = std::cos(zenith_of_row(row));
+  if (row == n_.sky_zenith - 1) mu = mu_h_ + kHorizonOffset;
+  if (row == n_.sky_zenith) mu = mu_h_ - kHorizonOffset;
+  mu = std::clamp(mu, -1.0, 1.0);
+  const double phi = kPi * col / (n_.azimuth - 1);
+  const double nu = mu * mu_s_ + std::sqrt(std::max(0.0, 1.0 - mu * mu)) * sin_s_ * std::cos(phi);
+  const double D = atm.distance_to_boundary_m(r_m_, mu);
+
+  // The segment (no ground) and the full sky radiance (with the ground) share one march, whose
+  // intervals end at the table's distances (they are break points of the march), so the observer
+  // sees every distance node exactly. A node between two interval ends would be linear between
+  // them (their spacing follows the integrand).
+  std::vector<double> stops(n_.distances);
+  for (int di = 0; di < n_.distances; ++di) stops[di] = D * std::pow(static_cast<double>(di) / (n_.distances - 1), 2);
+  store(idx, 0, FloatSpectrum(0.0f), OpticalColumns{});
+  int next = 1;
+  double t_prev = 0.0;
+  FloatSpectrum s_prev(0.0f);
+  OpticalColumns c_prev;
+  const RayStepObserver obs = [&](double t, const FloatSpectrum& s, const OpticalColumns& c) {
+    for (; next < n_.distances && stops[next] <= t; ++next) {
+      const double f = std::clamp((stops[next] - t_prev) / std::max(t - t_prev, 1e-9), 0.0, 1.0);
+      FloatSpectrum si = s_prev * static_cast<float>(1.0 - f);
+      si.add_scaled(s, static_cast<float>(f));
+      store(idx, next, si, (1.0 - f) * c_prev + f * c);
+    }
+    t_prev = t, s_prev = s, c_prev = c;
+  };
+  const RayAnswer full = solver_.integrate(r_m_, mu, mu_s_, nu, 1e30, true, &obs, &stops);
+  nodes_[idx].radiance = desaturate_into_gamut(rgb_radiance_f(full.inscatter));
+  nodes_[idx].length_m = static_cast<float>(D);
+  // Distances the march did not reach: it stopped where the ray became opaque (the in-scatter is
+  // complete; the depth is the exact one, opaque beyond), or the last one by rounding.
+  for (; next < n_.distances; ++next)
+    store(idx, next, s_prev, stops[next] > t_prev ? atm.columns(r_m_, mu, stops[next]) : c_prev);
 }
 
 void ViewTable::locate(const glm::dvec3& view, int& row0, float& frow, int& col0, float& fcol) const {
@@ -131,7 +145,7 @@ Rgb ViewTable::sky_radiance(const glm::dvec3& view) const {
   int r0, c0;
   float fr, fc;
   locate(view, r0, fr, c0, fc);
-  auto at = [&](int r, int c) { return nodes_[static_cast<std::size_t>(r) * n_.azimuth + c].radiance; };
+  auto at = [&](int r, int c) { return nodes_[ready(r, c)].radiance; };
   return (at(r0, c0) * (1 - fc) + at(r0, c0 + 1) * fc) * (1 - fr) + (at(r0 + 1, c0) * (1 - fc) + at(r0 + 1, c0 + 1) * fc) * fr;
 }
 
@@ -144,7 +158,7 @@ SegmentLight ViewTable::segment(const glm::dvec3& view, double length_m) const {
     for (int b = 0; b < 2; ++b) {
       const float w = (a ? fr : 1 - fr) * (b ? fc : 1 - fc);
       if (w == 0.0f) continue;
-      const std::size_t idx = static_cast<std::size_t>(r0 + a) * n_.azimuth + c0 + b;
+      const std::size_t idx = ready(r0 + a, c0 + b);
       const double D = nodes_[idx].length_m;
       const double x = D > 0.0 ? std::sqrt(std::clamp(length_m / D, 0.0, 1.0)) * (n_.distances - 1) : 0.0;
       const int k = std::min(static_cast<int>(x), n_.distances - 2);

@@ -7,15 +7,25 @@
 //   * aerosol perspective: at each direction node the in-scatter and the optical depth (per RGB
 //     channel) of the first d metres, at distances d = D (k / (N - 1))^2, D the length to where
 //     the ray leaves the atmosphere (clipped at the ground).
-// Rgb transmittance of a spectral transmittance T: channel-wise rgb(T E_sun) / rgb(E_sun), the
-// transmittance of sunlit white (E_sun the extraterrestrial solar spectrum).
+// Rgb transmittance of a spectral transmittance T: rgb_transmittance (rgb_collapse.h), the
+// transmittance of sunlit white.
+//
+// A node (one direction: its radiance and its N distances, one ray march of the solver) is
+// computed the first time a look-up reads it (core/common/once_each.h). Why: a frame reads the
+// directions its camera sees, a fifth or less of the sphere, and a flight whose altitude or sun
+// changes every frame needs a new table every frame; the nodes are pure functions of the observer
+// and their index, so the values are the same bits as a table filled at once, whatever reads first.
+#include <cstddef>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "core/common/once_each.h"
 #include "core/common/rgb.h"
-#include "core/sky/atmosphere_model.h"
+#include "core/radiative/float_spectrum.h"
 #include "core/radiative/reference_solver.h"
+#include "core/radiative/rgb_collapse.h"
+#include "core/sky/atmosphere_model.h"
 
 namespace skyrender {
 
@@ -26,14 +36,20 @@ struct ViewTableSizes {
   int distances = 32;      // nodes along each ray
 };
 
-// Rgb transmittance of sunlit white through a spectral transmittance (see the file comment).
-Rgb rgb_transmittance(const Spectrum& transmittance);
-
 class ViewTable {
  public:
   ViewTable(const ReferenceSolver& solver, double altitude_m, double sun_zenith_rad, const ViewTableSizes& sizes = {});
 
-  // view: a unit vector in the observer's sun frame (atmosphere_model.h).
+  // A new observer: every node is forgotten (computed again when read); the memory is kept.
+  // Not concurrent with the look-ups.
+  void move_observer(double altitude_m, double sun_zenith_rad);
+  // Every node now, in parallel (what the look-ups would compute one by one).
+  void fill() const;
+  // Nodes computed since the observer was set, and the table's node count.
+  std::size_t nodes_computed() const { return computed_.ready_count(); }
+  std::size_t node_count() const { return nodes_.size(); }
+
+  // view: a unit vector in the observer's sun frame (atmosphere_model.h). Thread-safe.
   Rgb sky_radiance(const glm::dvec3& view) const;
   SegmentLight segment(const glm::dvec3& view, double length_m) const;
 
@@ -42,15 +58,23 @@ class ViewTable {
     Rgb radiance;
     float length_m = 0.0f;  // D
   };
+  const ReferenceSolver& solver_;
   ViewTableSizes n_;
-  double r_m_, mu_s_, mu_h_, theta_h_;
-  std::vector<Node> nodes_;       // [zenith row][azimuth]; rows 0..sky-1 sky, then ground
-  std::vector<Rgb> inscatter_;    // [row][azimuth][distance]
-  std::vector<Rgb> depth_;        // -ln(rgb transmittance), same layout
+  FloatSpectrum rayleigh_, aerosol_extinction_, ozone_;  // per metre of column (Atmosphere's, in float)
+  double r_m_ = 0, mu_s_ = 1, sin_s_ = 0, mu_h_ = 0, theta_h_ = 0;
+  OnceEach computed_;               // which nodes hold values for this observer
+  mutable std::vector<Node> nodes_;      // [zenith row][azimuth]; rows 0..sky-1 sky, then ground
+  mutable std::vector<Rgb> inscatter_;   // [row][azimuth][distance]
+  mutable std::vector<Rgb> depth_;       // -ln(rgb transmittance), same layout
 
   double zenith_of_row(int row) const;
   // Row (continuous, within the sky or the ground block) and azimuth index of a direction.
   void locate(const glm::dvec3& view, int& row0, float& frow, int& col0, float& fcol) const;
+  // Node idx's values, computed first if they are not yet.
+  std::size_t ready(int row, int col) const;
+  void compute_node(std::size_t idx) const;
+  // The Rgb in-scatter and optical depth of distance node `di` of node idx.
+  void store(std::size_t idx, int di, const FloatSpectrum& inscatter, const OpticalColumns& columns) const;
 };
 
 }  // namespace skyrender

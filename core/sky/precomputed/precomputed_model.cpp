@@ -16,6 +16,7 @@
 #include "core/common/math_constants.h"
 #include "core/radiative/reference_solver.h"
 #include "core/radiative/table_cache.h"
+#include "core/radiative/rgb_collapse.h"
 #include "core/radiative/float_spectrum.h"
 #include "core/spectral/spectral_data.h"
 
@@ -99,19 +100,6 @@ void PrecomputedModel::load_or_build() {
   const BrunetonRadii& b = tables_->radii;
   air_ = std::make_unique<TableReader<6>>(tables_->air, main_axes(s), b, s.min_sun_cosine);
   ground_ = std::make_unique<TableReader<3>>(tables_->ground, main_axes(s), b, s.min_sun_cosine);
-  // rgb_transmittance(T) = clamp(rgb(T sun) / rgb(sun)) is linear in T before the clamp: channel c
-  // is sum_lambda w_c(lambda) T(lambda), w_c(lambda) = rgb(sun(lambda) at lambda alone)_c / rgb(sun)_c.
-  const Spectrum& sun = solar_irradiance_W_m2_nm();
-  const Rgb white = spectrum_to_rgb(sun);
-  transmittance_weights_.assign(3 * kSpectrumSamples, 0.0f);
-  for (std::size_t i = 0; i < kSpectrumSamples; ++i) {
-    Spectrum e(0.0);
-    e[i] = sun[i];
-    const Rgb c = spectrum_to_rgb(e);
-    transmittance_weights_[i] = c.r / white.r;
-    transmittance_weights_[kSpectrumSamples + i] = c.g / white.g;
-    transmittance_weights_[2 * kSpectrumSamples + i] = c.b / white.b;
-  }
   build_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -160,10 +148,11 @@ void PrecomputedModel::transmittance_of(double mu, double d, bool meets_ground, 
   const Spectrum& bR = atm_.rayleigh_scattering_ground();
   const Spectrum& bA = atm_.aerosol_extinction_ground();
   const Spectrum& bO = atm_.ozone_absorption_peak();
+  const RgbWeights& w = rgb_weights();  // rgb_transmittance as a dot product (rgb_collapse.h)
   float acc[3] = {0.0f, 0.0f, 0.0f};
   for (std::size_t i = 0; i < kSpectrumSamples; ++i) {
     const float t = exp_neg(static_cast<float>(bR[i]) * nm + static_cast<float>(bA[i]) * na + static_cast<float>(bO[i]) * no);
-    for (int c = 0; c < 3; ++c) acc[c] += transmittance_weights_[c * kSpectrumSamples + i] * t;
+    for (int c = 0; c < 3; ++c) acc[c] += w.transmittance[c][i] * t;
   }
   for (int c = 0; c < 3; ++c) transmittance[c] = std::clamp(acc[c], 0.0f, 1.0f);
 }

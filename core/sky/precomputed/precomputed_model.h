@@ -80,7 +80,6 @@ class PrecomputedModel : public AtmosphereModel {
   std::unique_ptr<TableReader<3>> ground_;
   FrameTables frame_;
   PixelFrame pixel_{};  // what the per-pixel path reads (pixel_lanes.h), pointing into frame_ and tables_
-  std::vector<float> transmittance_weights_;  // [channel][wavelength]: rgb_transmittance as a dot product
   double prepare_ms_ = 0.0;
   std::optional<SkyConditions> last_;
   double r_m_ = 0.0, mu_s_ = 1.0, sin_s_ = 0.0;

@@ -11,8 +11,6 @@
 #include "core/radiative/table_cache.h"
 
 namespace skyrender {
-namespace {
-}
 
 ReferenceModel::ReferenceModel(const AtmosphereParameters& parameters, const ReferenceModelSettings& settings)
     : base_(parameters), settings_(settings) {}
@@ -53,7 +51,10 @@ bool ReferenceModel::prepare(const SkyConditions& c) {
     s.resolution_scale = settings_.resolution_scale;
     solver_ = std::make_unique<ReferenceSolver>(base_, s);
   }
-  view_ = std::make_unique<ViewTable>(*solver_, c.observer_altitude_m, c.sun_zenith_rad, settings_.view_table);
+  // The table's nodes are computed as the frame's look-ups read them (view_table.h): a new
+  // observer costs what the frame sees, not the whole sphere.
+  if (view_) view_->move_observer(c.observer_altitude_m, c.sun_zenith_rad);
+  else view_ = std::make_unique<ViewTable>(*solver_, c.observer_altitude_m, c.sun_zenith_rad, settings_.view_table);
   r_m_ = base_.ground_radius_m() + c.observer_altitude_m;
   mu_s_ = std::cos(c.sun_zenith_rad);
   last_ = c;

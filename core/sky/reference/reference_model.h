@@ -1,9 +1,9 @@
 #pragma once
 // ReferenceModel: the `reference` AtmosphereModel (docs/spec/cli.md, "Models"): the spectral solver of the
 // reference atmosphere behind the common model interface.
-//   * prepare() builds one ViewTable per frame (sky radiance and aerial perspective over all view
-//     directions) and only when the conditions changed; a new turbidity selects another
-//     ReferenceSolver, kept in memory (and its tables on disk) for when it comes back;
+//   * prepare() moves the ViewTable (sky radiance and aerial perspective over all view directions)
+//     to the frame's observer when the conditions changed; its nodes are then computed as the
+//     frame's look-ups first read them (the directions the camera sees);
 //   * sky_radiance() / segment() read the view table (Rgb = spectrum_to_rgb of the spectra);
 //   * sky_spectrum() / segment_spectrum() answer exactly (one ray march each, ~10 us).
 #include <filesystem>
@@ -46,6 +46,8 @@ class ReferenceModel : public AtmosphereModel {
   // prepare(), then kept): sky and sun irradiance for the renderer's lighting, spectral answers
   // for any geometry. Valid after prepare().
   const ReferenceSolver& solver() const { return *solver_; }
+  // The view table of the last prepare() (nodes computed so far: view_table.h). Valid after prepare().
+  const ViewTable& view_table() const { return *view_; }
 
  private:
   Atmosphere base_;

@@ -4,8 +4,10 @@
 #include "core/sky/reference/reference_model.h"
 
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
+#include <tbb/parallel_for.h>
 
 #include "core/common/error.h"
 #include "core/spectral/spectral_data.h"
@@ -113,6 +115,71 @@ TEST(ReferenceModel, ViewTableMatchesExactSpectra) {
     }
   }
   EXPECT_LT(std::sqrt(sum2 / n), 0.01);
+}
+
+// The view table's nodes are computed as look-ups read them (view_table.h): the same bits as the
+// table filled at once, whatever reads first and on however many threads; a frame that sees part
+// of the sphere computes only part of it; a moved observer's table is that observer's, not a mix.
+TEST(ReferenceModel, LazyViewTableGivesTheBitsOfTheFilledOne) {
+  ReferenceModelSettings s = coarse();
+  ReferenceModel m(AtmosphereParameters{}, s);
+  m.prepare({3000.0, 60 * kDegToRad});
+  const ReferenceSolver& solver = m.solver();
+  const ViewTableSizes sizes{32, 12, 24, 12};
+  std::vector<glm::dvec3> views;
+  for (double th = 0.7; th < 180.0; th += 3.3)
+    for (double ph = 1.1; ph < 360.0; ph += 11.9) views.push_back(direction(th, ph));
+  for (const double altitude_m : {3000.0, 11000.0}) {
+    ViewTable filled(solver, altitude_m, 60 * kDegToRad, sizes);
+    filled.fill();
+    EXPECT_EQ(filled.nodes_computed(), filled.node_count());
+    // Lazy, read from many threads at once, after a first observer elsewhere (memory reused).
+    ViewTable lazy(solver, 500.0, 85 * kDegToRad, sizes);
+    lazy.sky_radiance(direction(80.0, 30.0));
+    lazy.move_observer(altitude_m, 60 * kDegToRad);
+    EXPECT_EQ(lazy.nodes_computed(), 0u);
+    std::vector<Rgb> sky(views.size()), in(views.size()), tr(views.size());
+    tbb::parallel_for(std::size_t{0}, views.size(), [&](std::size_t i) {
+      sky[i] = lazy.sky_radiance(views[i]);
+      const SegmentLight seg = lazy.segment(views[i], 7000.0);
+      in[i] = seg.inscatter, tr[i] = seg.transmittance;
+    });
+    for (std::size_t i = 0; i < views.size(); ++i) {
+      ASSERT_EQ(sky[i], filled.sky_radiance(views[i])) << altitude_m << " view " << i;
+      const SegmentLight seg = filled.segment(views[i], 7000.0);
+      ASSERT_EQ(in[i], seg.inscatter) << altitude_m << " view " << i;
+      ASSERT_EQ(tr[i], seg.transmittance) << altitude_m << " view " << i;
+    }
+  }
+  // A camera's cone (40 deg around the horizontal, 90 deg from the sun) reads a small part.
+  ViewTable cone(solver, 3000.0, 60 * kDegToRad, sizes);
+  for (double th = 70.0; th <= 110.0; th += 0.5)
+    for (double ph = 70.0; ph <= 110.0; ph += 0.5) cone.sky_radiance(direction(th, ph));
+  EXPECT_GT(cone.nodes_computed(), 0u);
+  EXPECT_LT(cone.nodes_computed(), cone.node_count() / 4);
+}
+
+// The float collapses of the tables (rgb_collapse.h) against the double definitions, on spectra
+// from flat to steep (sky-blue, sunset-red, deep transmittances).
+TEST(ReferenceModel, FloatRgbCollapsesMatchTheDoubleOnes) {
+  for (double slope : {-4.0, -1.0, 0.0, 2.0}) {
+    for (double depth : {0.01, 0.5, 3.0, 12.0}) {
+      Spectrum L, T;
+      for (std::size_t i = 0; i < kSpectrumSamples; ++i) {
+        const double x = std::pow(wavelength_nm(i) / 550.0, slope);
+        L[i] = 0.02 * x;
+        T[i] = std::exp(-depth * x);
+      }
+      const Rgb l = spectrum_to_rgb(L), lf = rgb_radiance_f(FloatSpectrum(L));
+      const Rgb t = rgb_transmittance(T), tf = rgb_transmittance_f(FloatSpectrum(T));
+      for (int c = 0; c < 3; ++c) {
+        const float lc = c == 0 ? l.r : c == 1 ? l.g : l.b, lfc = c == 0 ? lf.r : c == 1 ? lf.g : lf.b;
+        const float tc = c == 0 ? t.r : c == 1 ? t.g : t.b, tfc = c == 0 ? tf.r : c == 1 ? tf.g : tf.b;
+        EXPECT_NEAR(lfc, lc, 1e-5 * std::abs(luminance(l)) + 1e-12) << slope << " " << depth << " channel " << c;
+        EXPECT_NEAR(tfc, tc, 1e-5 * std::max(tc, 1e-6f)) << slope << " " << depth << " channel " << c;
+      }
+    }
+  }
 }
 
 TEST(ReferenceModel, RgbTransmittanceOfSunlitWhite) {
