@@ -12,7 +12,8 @@
 //   BM_FrameInMotion/model/threads  the same, each iteration the next frame of the flight (its
 //                               altitude and sun change every frame): what a flight pays per frame
 //                               for the model's per-frame set-up (against BM_Frame: the set-up
-//                               alone); counter nodes (reference: view-table nodes computed a frame)
+//                               alone); counters radiances, distance_sets (reference: the view
+//                               table's node parts computed a frame, view_table.h)
 //   BM_WriteExr/compression     the EXR writer on the demo's first frame (thesis), one thread
 //   BM_DisplayEncode/table|exact the display encode (core/output/display_encoder.h), one thread
 //   BM_WritePng/level           the PNG writer of its display values (libdeflate)
@@ -200,17 +201,23 @@ void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) {
   sr::FrameImage image;
   renderer.render(f.flight_setups.back(), *model, image);  // warm-up: tables built or loaded
   const auto* reference = dynamic_cast<const sr::ReferenceModel*>(model.get());
-  double raycast_ms = 0, shade_ms = 0, nodes = 0;
+  double raycast_ms = 0, shade_ms = 0, radiances = 0, distance_sets = 0;
   std::size_t k = 0;
   for (auto _ : state) {
     const sr::FrameTimes t = renderer.render(f.flight_setups[k++ % f.flight_setups.size()], *model, image);
     raycast_ms += t.raycast_ms, shade_ms += t.shade_ms;
-    if (reference) nodes += double(reference->view_table().nodes_computed());
+    if (reference) {
+      radiances += double(reference->view_table().radiances_computed());
+      distance_sets += double(reference->view_table().distance_sets_computed());
+    }
     state.SetIterationTime((t.raycast_ms + t.shade_ms) / 1000.0);
   }
   state.counters["raycast_ms"] = raycast_ms / double(state.iterations());
   state.counters["shade_ms"] = shade_ms / double(state.iterations());
-  if (reference) state.counters["nodes"] = nodes / double(state.iterations());
+  if (reference) {
+    state.counters["radiances"] = radiances / double(state.iterations());
+    state.counters["distance_sets"] = distance_sets / double(state.iterations());
+  }
 }
 
 // The demo's first frame rendered with `thesis` (what a flight writes), for the writers.

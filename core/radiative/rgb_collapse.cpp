@@ -54,7 +54,12 @@ Rgb rgb_transmittance(const Spectrum& transmittance) {
 Rgb rgb_radiance_f(const FloatSpectrum& radiance) { return dot(rgb_weights().radiance, radiance); }
 
 Rgb rgb_transmittance_f(const FloatSpectrum& transmittance) {
-  const Rgb c = dot(rgb_weights().transmittance, transmittance);
+  // Divided by the same dot product of a transmittance of 1, so that T = 1 gives exactly 1 (the
+  // float weights' sum is 1 only to rounding): a segment of length 0 keeps all the light, and a
+  // longer one no more than it.
+  static const Rgb white = dot(rgb_weights().transmittance, FloatSpectrum(1.0f));
+  const Rgb d = dot(rgb_weights().transmittance, transmittance);
+  const Rgb c{d.r / white.r, d.g / white.g, d.b / white.b};
   return {std::clamp(c.r, 0.0f, 1.0f), std::clamp(c.g, 0.0f, 1.0f), std::clamp(c.b, 0.0f, 1.0f)};
 }
 

@@ -9,7 +9,7 @@
 // Why a transmittance of sunlit white and not of each channel's own: an object lit by the sun has
 // the sun's spectrum, so this is what its light keeps. The float forms are for the tables built on
 // the solver's float spectra (view_table.h, the precomputed model); they agree with the double
-// forms to float rounding (tested).
+// forms to float rounding (tested), and the transmittance of T = 1 is exactly 1 in both.
 #include <array>
 
 #include "core/common/rgb.h"

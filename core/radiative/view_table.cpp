@@ -37,7 +37,8 @@ ViewTable::ViewTable(const ReferenceSolver& solver, double altitude_m, double su
       aerosol_extinction_(solver.atmosphere().aerosol_extinction_ground()),
       ozone_(solver.atmosphere().ozone_absorption_peak()) {
   const std::size_t nodes = static_cast<std::size_t>(n_.sky_zenith + n_.ground_zenith) * n_.azimuth;
-  computed_ = OnceEach(nodes);
+  radiance_ready_ = OnceEach(nodes);
+  distances_ready_ = OnceEach(nodes);
   nodes_.resize(nodes);
   inscatter_.resize(nodes * n_.distances);
   depth_.resize(nodes * n_.distances);
@@ -52,19 +53,37 @@ void ViewTable::move_observer(double altitude_m, double sun_zenith_rad) {
   const double q = atm.ground_radius_m() / r_m_;
   mu_h_ = -std::sqrt(std::max(0.0, 1.0 - q * q));
   theta_h_ = std::acos(mu_h_);
-  computed_.reset();
+  radiance_ready_.reset();
+  distances_ready_.reset();
 }
 
 void ViewTable::fill() const {
   tbb::parallel_for(std::size_t{0}, nodes_.size(), [&](std::size_t idx) {
-    computed_.ensure(idx, [&] { compute_node(idx); });
+    radiance_ready_.ensure(idx, [&] { compute_radiance(idx); });
+    distances_ready_.ensure(idx, [&] { compute_distances(idx); });
   });
 }
 
-std::size_t ViewTable::ready(int row, int col) const {
+std::size_t ViewTable::with_radiance(int row, int col) const {
   const std::size_t idx = static_cast<std::size_t>(row) * n_.azimuth + col;
-  computed_.ensure(idx, [&] { compute_node(idx); });
+  radiance_ready_.ensure(idx, [&] { compute_radiance(idx); });
   return idx;
+}
+
+std::size_t ViewTable::with_distances(int row, int col) const {
+  const std::size_t idx = static_cast<std::size_t>(row) * n_.azimuth + col;
+  distances_ready_.ensure(idx, [&] { compute_distances(idx); });
+  return idx;
+}
+
+void ViewTable::node_direction(std::size_t idx, double& mu, double& nu) const {
+  const int row = static_cast<int>(idx / n_.azimuth), col = static_cast<int>(idx % n_.azimuth);
+  mu = std::cos(zenith_of_row(row));
+  if (row == n_.sky_zenith - 1) mu = mu_h_ + kHorizonOffset;
+  if (row == n_.sky_zenith) mu = mu_h_ - kHorizonOffset;
+  mu = std::clamp(mu, -1.0, 1.0);
+  const double phi = kPi * col / (n_.azimuth - 1);
+  nu = mu * mu_s_ + std::sqrt(std::max(0.0, 1.0 - mu * mu)) * sin_s_ * std::cos(phi);
 }
 
 SKYRENDER_SPECTRAL_CLONES
@@ -81,21 +100,24 @@ void ViewTable::store(std::size_t idx, int di, const FloatSpectrum& inscatter, c
   depth_[k] = {-std::log(std::max(t.r, 1e-30f)), -std::log(std::max(t.g, 1e-30f)), -std::log(std::max(t.b, 1e-30f))};
 }
 
-void ViewTable::compute_node(std::size_t idx) const {
-  const Atmosphere& atm = solver_.atmosphere();
-  const int row = static_cast<int>(idx / n_.azimuth), col = static_cast<int>(idx % n_.azimuth);
-  double mu = std::cos(zenith_of_row(row));
-  if (row == n_.sky_zenith - 1) mu = mu_h_ + kHorizonOffset;
-  if (row == n_.sky_zenith) mu = mu_h_ - kHorizonOffset;
-  mu = std::clamp(mu, -1.0, 1.0);
-  const double phi = kPi * col / (n_.azimuth - 1);
-  const double nu = mu * mu_s_ + std::sqrt(std::max(0.0, 1.0 - mu * mu)) * sin_s_ * std::cos(phi);
-  const double D = atm.distance_to_boundary_m(r_m_, mu);
+void ViewTable::compute_radiance(std::size_t idx) const {
+  double mu, nu;
+  node_direction(idx, mu, nu);
+  // The whole ray with the ground: the solver's sky radiance there (sky_spectrum's march).
+  const RayAnswer full = solver_.integrate(r_m_, mu, mu_s_, nu, 1e30, true);
+  // Twilight spectra can lie outside the Rec.709 triangle (deep red toward the set sun: a
+  // negative blue); desaturated into it at constant luminance (core/spectral/gamut.h), as the thesis sky is.
+  nodes_[idx].radiance = desaturate_into_gamut(rgb_radiance_f(full.inscatter));
+}
 
-  // The segment (no ground) and the full sky radiance (with the ground) share one march, whose
-  // intervals end at the table's distances (they are break points of the march), so the observer
-  // sees every distance node exactly. A node between two interval ends would be linear between
-  // them (their spacing follows the integrand).
+void ViewTable::compute_distances(std::size_t idx) const {
+  const Atmosphere& atm = solver_.atmosphere();
+  double mu, nu;
+  node_direction(idx, mu, nu);
+  const double D = atm.distance_to_boundary_m(r_m_, mu);
+  // The march's intervals end at the table's distances (they are break points of the march), so
+  // the observer sees every distance node exactly. A node between two interval ends would be
+  // linear between them (their spacing follows the integrand).
   std::vector<double> stops(n_.distances);
   for (int di = 0; di < n_.distances; ++di) stops[di] = D * std::pow(static_cast<double>(di) / (n_.distances - 1), 2);
   store(idx, 0, FloatSpectrum(0.0f), OpticalColumns{});
@@ -112,8 +134,9 @@ void ViewTable::compute_node(std::size_t idx) const {
     }
     t_prev = t, s_prev = s, c_prev = c;
   };
-  const RayAnswer full = solver_.integrate(r_m_, mu, mu_s_, nu, 1e30, true, &obs, &stops);
-  nodes_[idx].radiance = desaturate_into_gamut(rgb_radiance_f(full.inscatter));
+  // Named, not discarded: GCC 12 misaligned a discarded RayAnswer (64-byte aligned) temporary.
+  const RayAnswer along = solver_.integrate(r_m_, mu, mu_s_, nu, D, false, &obs, &stops);
+  (void)along;
   nodes_[idx].length_m = static_cast<float>(D);
   // Distances the march did not reach: it stopped where the ray became opaque (the in-scatter is
   // complete; the depth is the exact one, opaque beyond), or the last one by rounding.
@@ -145,7 +168,7 @@ Rgb ViewTable::sky_radiance(const glm::dvec3& view) const {
   int r0, c0;
   float fr, fc;
   locate(view, r0, fr, c0, fc);
-  auto at = [&](int r, int c) { return nodes_[ready(r, c)].radiance; };
+  auto at = [&](int r, int c) { return nodes_[with_radiance(r, c)].radiance; };
   return (at(r0, c0) * (1 - fc) + at(r0, c0 + 1) * fc) * (1 - fr) + (at(r0 + 1, c0) * (1 - fc) + at(r0 + 1, c0 + 1) * fc) * fr;
 }
 
@@ -158,7 +181,7 @@ SegmentLight ViewTable::segment(const glm::dvec3& view, double length_m) const {
     for (int b = 0; b < 2; ++b) {
       const float w = (a ? fr : 1 - fr) * (b ? fc : 1 - fc);
       if (w == 0.0f) continue;
-      const std::size_t idx = ready(r0 + a, c0 + b);
+      const std::size_t idx = with_distances(r0 + a, c0 + b);
       const double D = nodes_[idx].length_m;
       const double x = D > 0.0 ? std::sqrt(std::clamp(length_m / D, 0.0, 1.0)) * (n_.distances - 1) : 0.0;
       const int k = std::min(static_cast<int>(x), n_.distances - 2);

@@ -10,11 +10,14 @@
 // Rgb transmittance of a spectral transmittance T: rgb_transmittance (rgb_collapse.h), the
 // transmittance of sunlit white.
 //
-// A node (one direction: its radiance and its N distances, one ray march of the solver) is
-// computed the first time a look-up reads it (core/common/once_each.h). Why: a frame reads the
-// directions its camera sees, a fifth or less of the sphere, and a flight whose altitude or sun
-// changes every frame needs a new table every frame; the nodes are pure functions of the observer
-// and their index, so the values are the same bits as a table filled at once, whatever reads first.
+// A node's two parts, its radiance (one ray march to the ground or the top, the exact answer of
+// the solver there) and its N distances (one march with a break at each distance, no ground), are
+// each computed the first time a look-up reads them (core/common/once_each.h): sky_radiance()
+// reads the first, segment() the second. Why: a frame reads the directions its camera sees, a
+// fifth or less of the sphere, the sky's directions mostly without the terrain's; a flight whose
+// altitude or sun changes every frame needs a new table every frame; and a radiance alone costs a
+// quarter of a node with its distances. The parts are pure functions of the observer and their
+// index, so the values are the same bits as a table filled at once, whatever reads first.
 #include <cstddef>
 #include <vector>
 
@@ -43,10 +46,11 @@ class ViewTable {
   // A new observer: every node is forgotten (computed again when read); the memory is kept.
   // Not concurrent with the look-ups.
   void move_observer(double altitude_m, double sun_zenith_rad);
-  // Every node now, in parallel (what the look-ups would compute one by one).
+  // Every node's both parts now, in parallel (what the look-ups would compute one by one).
   void fill() const;
-  // Nodes computed since the observer was set, and the table's node count.
-  std::size_t nodes_computed() const { return computed_.ready_count(); }
+  // Parts computed since the observer was set (radiances, distance sets), and the node count.
+  std::size_t radiances_computed() const { return radiance_ready_.ready_count(); }
+  std::size_t distance_sets_computed() const { return distances_ready_.ready_count(); }
   std::size_t node_count() const { return nodes_.size(); }
 
   // view: a unit vector in the observer's sun frame (atmosphere_model.h). Thread-safe.
@@ -55,14 +59,14 @@ class ViewTable {
 
  private:
   struct Node {
-    Rgb radiance;
-    float length_m = 0.0f;  // D
+    Rgb radiance;           // the radiance part
+    float length_m = 0.0f;  // D (the distances part)
   };
   const ReferenceSolver& solver_;
   ViewTableSizes n_;
   FloatSpectrum rayleigh_, aerosol_extinction_, ozone_;  // per metre of column (Atmosphere's, in float)
   double r_m_ = 0, mu_s_ = 1, sin_s_ = 0, mu_h_ = 0, theta_h_ = 0;
-  OnceEach computed_;               // which nodes hold values for this observer
+  OnceEach radiance_ready_, distances_ready_;  // which parts hold values for this observer
   mutable std::vector<Node> nodes_;      // [zenith row][azimuth]; rows 0..sky-1 sky, then ground
   mutable std::vector<Rgb> inscatter_;   // [row][azimuth][distance]
   mutable std::vector<Rgb> depth_;       // -ln(rgb transmittance), same layout
@@ -70,9 +74,13 @@ class ViewTable {
   double zenith_of_row(int row) const;
   // Row (continuous, within the sky or the ground block) and azimuth index of a direction.
   void locate(const glm::dvec3& view, int& row0, float& frow, int& col0, float& fcol) const;
-  // Node idx's values, computed first if they are not yet.
-  std::size_t ready(int row, int col) const;
-  void compute_node(std::size_t idx) const;
+  // The view cosine mu and the cosine to the sun nu of node idx.
+  void node_direction(std::size_t idx, double& mu, double& nu) const;
+  // Node (row, col)'s index, its radiance / distances computed first if they are not yet.
+  std::size_t with_radiance(int row, int col) const;
+  std::size_t with_distances(int row, int col) const;
+  void compute_radiance(std::size_t idx) const;
+  void compute_distances(std::size_t idx) const;
   // The Rgb in-scatter and optical depth of distance node `di` of node idx.
   void store(std::size_t idx, int di, const FloatSpectrum& inscatter, const OpticalColumns& columns) const;
 };

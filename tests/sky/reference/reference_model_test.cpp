@@ -132,12 +132,14 @@ TEST(ReferenceModel, LazyViewTableGivesTheBitsOfTheFilledOne) {
   for (const double altitude_m : {3000.0, 11000.0}) {
     ViewTable filled(solver, altitude_m, 60 * kDegToRad, sizes);
     filled.fill();
-    EXPECT_EQ(filled.nodes_computed(), filled.node_count());
+    EXPECT_EQ(filled.radiances_computed(), filled.node_count());
+    EXPECT_EQ(filled.distance_sets_computed(), filled.node_count());
     // Lazy, read from many threads at once, after a first observer elsewhere (memory reused).
     ViewTable lazy(solver, 500.0, 85 * kDegToRad, sizes);
     lazy.sky_radiance(direction(80.0, 30.0));
     lazy.move_observer(altitude_m, 60 * kDegToRad);
-    EXPECT_EQ(lazy.nodes_computed(), 0u);
+    EXPECT_EQ(lazy.radiances_computed(), 0u);
+    EXPECT_EQ(lazy.distance_sets_computed(), 0u);
     std::vector<Rgb> sky(views.size()), in(views.size()), tr(views.size());
     tbb::parallel_for(std::size_t{0}, views.size(), [&](std::size_t i) {
       sky[i] = lazy.sky_radiance(views[i]);
@@ -151,17 +153,24 @@ TEST(ReferenceModel, LazyViewTableGivesTheBitsOfTheFilledOne) {
       ASSERT_EQ(tr[i], seg.transmittance) << altitude_m << " view " << i;
     }
   }
-  // A camera's cone (40 deg around the horizontal, 90 deg from the sun) reads a small part.
+  // A camera's cone (40 deg around the horizontal, 90 deg from the sun) reads a small part; sky
+  // reads compute radiances only, segment reads distances only.
   ViewTable cone(solver, 3000.0, 60 * kDegToRad, sizes);
   for (double th = 70.0; th <= 110.0; th += 0.5)
     for (double ph = 70.0; ph <= 110.0; ph += 0.5) cone.sky_radiance(direction(th, ph));
-  EXPECT_GT(cone.nodes_computed(), 0u);
-  EXPECT_LT(cone.nodes_computed(), cone.node_count() / 4);
+  EXPECT_GT(cone.radiances_computed(), 0u);
+  EXPECT_LT(cone.radiances_computed(), cone.node_count() / 4);
+  EXPECT_EQ(cone.distance_sets_computed(), 0u);
+  cone.segment(direction(95.0, 90.0), 5000.0);
+  EXPECT_GT(cone.distance_sets_computed(), 0u);
+  EXPECT_LE(cone.distance_sets_computed(), 4u);
 }
 
 // The float collapses of the tables (rgb_collapse.h) against the double definitions, on spectra
 // from flat to steep (sky-blue, sunset-red, deep transmittances).
 TEST(ReferenceModel, FloatRgbCollapsesMatchTheDoubleOnes) {
+  // No loss is exactly no loss (a zero-length segment), not 1 to rounding.
+  EXPECT_EQ(rgb_transmittance_f(FloatSpectrum(1.0f)), Rgb(1.0f));
   for (double slope : {-4.0, -1.0, 0.0, 2.0}) {
     for (double depth : {0.01, 0.5, 3.0, 12.0}) {
       Spectrum L, T;
