@@ -8,7 +8,6 @@
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
 #include "core/common/text.h"
-#include "core/atmosphere/aerosol_amount.h"
 #include "core/config/atmosphere_block.h"
 #include "core/config/yaml_reader.h"
 #include "core/scene/limits.h"
@@ -47,15 +46,7 @@ BenchScene read_scene(YamlMap m, const YAML::Node& node, const AtmosphereParamet
   s.pitch_deg = m.number("pitch_deg", s.pitch_deg, -89.0, 89.0);
   s.sun_zenith_deg = m.number("sun_zenith_deg", s.sun_zenith_deg, kMinSunZenith_deg, kMaxSunZenith_deg);
   s.sun_azimuth_deg = m.number("sun_azimuth_deg", s.sun_azimuth_deg, -360.0, 720.0);
-  if (m.has("turbidity") && m.has("aerosol_optical_depth_550"))
-    m.fail_at(m.node("aerosol_optical_depth_550"), "aerosol_optical_depth_550",
-              "give the aerosol amount once: turbidity or aerosol_optical_depth_550, not both");
-  s.turbidity = m.number("turbidity", s.turbidity, kMinTurbidity, kMaxTurbidity);
-  if (m.has("aerosol_optical_depth_550")) {
-    const double tau_r = molecular_optical_depth_550(atmosphere);
-    s.turbidity = turbidity_for_aerosol_optical_depth_550(
-        atmosphere, m.number("aerosol_optical_depth_550", 0.0, 0.0, (kMaxTurbidity - 1.0) * tau_r));
-  }
+  s.turbidity = read_aerosol_amount(m, atmosphere, s.turbidity);
   const bool has_look = m.has("look"), has_heading = m.has("heading_deg");
   if (has_look == has_heading)
     m.fail_at(has_look ? m.node("look") : node, "look", "give exactly one of look (toward-sun, away-from-sun) or heading_deg");

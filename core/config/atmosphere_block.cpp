@@ -9,6 +9,24 @@
 
 namespace skyrender {
 
+double read_aerosol_amount(YamlMap& m, const AtmosphereParameters& a, double turbidity) {
+  // Both known even when absent (for "did you mean" and the known keys of an unknown-key message).
+  m.node("turbidity");
+  m.node("aerosol_optical_depth_550");
+  const bool has_t = m.has("turbidity"), has_tau = m.has("aerosol_optical_depth_550");
+  if (has_t && has_tau)
+    m.fail_at(m.node("aerosol_optical_depth_550"), "aerosol_optical_depth_550",
+              "give the aerosol amount once: turbidity or aerosol_optical_depth_550, not both");
+  if (has_t) return m.number("turbidity", turbidity, kMinTurbidity, kMaxTurbidity);
+  if (has_tau) {
+    // The range that maps onto the turbidities every command accepts.
+    const double tau_r = molecular_optical_depth_550(a);
+    const double tau = m.number("aerosol_optical_depth_550", 0.0, 0.0, (kMaxTurbidity - 1.0) * tau_r);
+    return turbidity_for_aerosol_optical_depth_550(a, tau);
+  }
+  return turbidity;
+}
+
 void read_atmosphere_block(YamlMap m, AtmosphereParameters& a) {
   // The molecules first: the optical depth converts to a turbidity through tau_R(550).
   a.rayleigh_scale_height_m = m.number("rayleigh_scale_height_m", a.rayleigh_scale_height_m, 1000.0, 20000.0);
@@ -18,8 +36,6 @@ void read_atmosphere_block(YamlMap m, AtmosphereParameters& a) {
 
   // Known keys even when absent (for "did you mean" in the unknown-key message).
   const YAML::Node preset_node = m.node("preset");
-  m.node("turbidity");
-  m.node("aerosol_optical_depth_550");
   if (m.has("preset")) {
     const YAML::Node& node = preset_node;
     const std::string name = m.string("preset", "");
@@ -31,17 +47,7 @@ void read_atmosphere_block(YamlMap m, AtmosphereParameters& a) {
     a.turbidity = p->turbidity > 0.0 ? p->turbidity : turbidity_for_aerosol_optical_depth_550(a, p->optical_depth_550);
   }
 
-  const bool has_t = m.has("turbidity"), has_tau = m.has("aerosol_optical_depth_550");
-  if (has_t && has_tau)
-    m.fail_at(m.node("aerosol_optical_depth_550"), "aerosol_optical_depth_550",
-              "give the aerosol amount once: turbidity or aerosol_optical_depth_550, not both");
-  if (has_t) a.turbidity = m.number("turbidity", a.turbidity, kMinTurbidity, kMaxTurbidity);
-  if (has_tau) {
-    // The range that maps onto the turbidities every command accepts.
-    const double tau_r = molecular_optical_depth_550(a);
-    const double tau = m.number("aerosol_optical_depth_550", 0.0, 0.0, (kMaxTurbidity - 1.0) * tau_r);
-    a.turbidity = turbidity_for_aerosol_optical_depth_550(a, tau);
-  }
+  a.turbidity = read_aerosol_amount(m, a, a.turbidity);
   a.angstrom_alpha = m.number("angstrom_alpha", a.angstrom_alpha, 0.0, 4.0);
   a.aerosol_scale_height_m = m.number("aerosol_scale_height_m", a.aerosol_scale_height_m, 100.0, 20000.0);
   a.aerosol_single_scattering_albedo = m.number("aerosol_single_scattering_albedo", a.aerosol_single_scattering_albedo, 0.0, 1.0);

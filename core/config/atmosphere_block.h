@@ -19,6 +19,11 @@ namespace skyrender {
 // Reads the block into `a` (whose values are the defaults of keys the block leaves out).
 void read_atmosphere_block(YamlMap m, AtmosphereParameters& a);
 
+// The aerosol amount of a block as a turbidity: `turbidity`, or `aerosol_optical_depth_550`
+// converted through the molecules of `a` (aerosol_amount.h), not both; `turbidity` when neither is
+// given. Shared with a bench suite's scenes, each of which may give its own amount.
+double read_aerosol_amount(YamlMap& m, const AtmosphereParameters& a, double turbidity);
+
 // `--atmosphere FILE.yaml`: the block alone; starts from the reference atmosphere.
 AtmosphereParameters load_atmosphere_file(const std::string& file);
 
