@@ -10,10 +10,11 @@
 //                               counters raycast_ms and shade_ms; ratio to `none` from one run
 //                               (on a shared machine compare the CPU column of /1: all the work)
 //   BM_FrameInMotion/model/threads  the same, each iteration the next frame of the flight (its
-//                               altitude and sun change every frame): what a flight pays per frame
-//                               for the model's per-frame set-up (against BM_Frame: the set-up
-//                               alone); counters radiances, distance_sets (reference: the view
-//                               table's node parts computed a frame, view_table.h)
+//                               altitude and sun change every frame): what a flight pays per frame;
+//                               counter setup_ms: the model's per-frame set-up, the frame's time
+//                               less that of the same frame rendered again right after (conditions
+//                               unchanged); radiances, distance_sets (reference: the view table's
+//                               node parts computed a frame, view_table.h)
 //   BM_WriteExr/compression     the EXR writer on the demo's first frame (thesis), one thread
 //   BM_DisplayEncode/table|exact the display encode (core/output/display_encoder.h), one thread
 //   BM_WritePng/level           the PNG writer of its display values (libdeflate)
@@ -201,11 +202,16 @@ void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) {
   sr::FrameImage image;
   renderer.render(f.flight_setups.back(), *model, image);  // warm-up: tables built or loaded
   const auto* reference = dynamic_cast<const sr::ReferenceModel*>(model.get());
-  double raycast_ms = 0, shade_ms = 0, radiances = 0, distance_sets = 0;
+  double raycast_ms = 0, shade_ms = 0, setup_ms = 0, radiances = 0, distance_sets = 0;
   std::size_t k = 0;
   for (auto _ : state) {
-    const sr::FrameTimes t = renderer.render(f.flight_setups[k++ % f.flight_setups.size()], *model, image);
+    const sr::FrameSetup& setup = f.flight_setups[k++ % f.flight_setups.size()];
+    const sr::FrameTimes t = renderer.render(setup, *model, image);
+    // The same frame again, conditions unchanged, right after: what the frame costs without the
+    // set-up (adjacent in time, so that the machine's drift cancels in the difference).
+    const sr::FrameTimes again = renderer.render(setup, *model, image);
     raycast_ms += t.raycast_ms, shade_ms += t.shade_ms;
+    setup_ms += (t.raycast_ms + t.shade_ms) - (again.raycast_ms + again.shade_ms);
     if (reference) {
       radiances += double(reference->view_table().radiances_computed());
       distance_sets += double(reference->view_table().distance_sets_computed());
@@ -214,6 +220,7 @@ void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) {
   }
   state.counters["raycast_ms"] = raycast_ms / double(state.iterations());
   state.counters["shade_ms"] = shade_ms / double(state.iterations());
+  state.counters["setup_ms"] = setup_ms / double(state.iterations());
   if (reference) {
     state.counters["radiances"] = radiances / double(state.iterations());
     state.counters["distance_sets"] = distance_sets / double(state.iterations());
