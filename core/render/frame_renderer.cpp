@@ -6,12 +6,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <limits>
 
 #include <glm/geometric.hpp>
 
 #include "core/common/earth.h"
 #include "core/common/stopwatch.h"
+#include "core/render/hit_geometry.h"
 
 namespace skyrender {
 namespace {
@@ -90,31 +92,44 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   object.pad();
   RgbBatch transmittance;
   model.segment_batch(object, transmittance, radiance);
-  const glm::vec3 sun_f(sun_world);
+
+  // The objects' lighting on lanes: hit geometry (hit_geometry.h), the shading normal and albedo
+  // read per point, then Lighting::radiance_lanes. A terrain without the shading cache (tests of
+  // the exact normals) is lit point by point in double instead.
   const bool cached = terrain_ && terrain_->has_shading_cache();
+  const int padded = object.padded_count();
+  alignas(32) float dx[ViewBatch::kCapacity], dy[ViewBatch::kCapacity], dz[ViewBatch::kCapacity], t[ViewBatch::kCapacity];
+  for (int i = 0; i < padded; ++i) {
+    const int k = std::min(i, object.count - 1);  // the padding repeats the last point
+    const glm::vec3& d = object_direction[k];
+    dx[i] = d.x, dy[i] = d.y, dz[i] = d.z, t[i] = t_[static_cast<std::size_t>(object_pixel[k])];
+  }
+  SurfaceLanes surface;
+  surface.count = object.count;
+  alignas(32) float map_x[ViewBatch::kCapacity], map_y[ViewBatch::kCapacity];
+  hit_geometry_lanes(make_hit_geometry_frame(origin, !terrain_ || terrain_->follow_curvature), dx, dy, dz, t, padded, surface, map_x,
+                     map_y);
+  for (int i = 0; i < padded; ++i) {
+    const std::size_t p = static_cast<std::size_t>(object_pixel[std::min(i, object.count - 1)]);
+    glm::vec3 normal(surface.up_x[i], surface.up_y[i], surface.up_z[i]);
+    Rgb albedo = ground_albedo_;
+    if (kind_[p] == HitKind::kTerrain && cached) terrain_->shading_blend_at(map_x[i], map_y[i], normal, albedo);
+    surface.normal_x[i] = normal.x, surface.normal_y[i] = normal.y, surface.normal_z[i] = normal.z;
+    surface.albedo_r[i] = albedo.r, surface.albedo_g[i] = albedo.g, surface.albedo_b[i] = albedo.b;
+    surface.sun_visible[i] = lit_[p] != 0 ? 1.0f : 0.0f;
+  }
+  normalise_normals_lanes(surface, padded);
+  alignas(32) float l0_r[ViewBatch::kCapacity], l0_g[ViewBatch::kCapacity], l0_b[ViewBatch::kCapacity];
+  lighting_.radiance_lanes(surface, glm::vec3(sun_world), l0_r, l0_g, l0_b);
+
   for (int i = 0; i < object.count; ++i) {
     const std::size_t p = static_cast<std::size_t>(object_pixel[i]);
-    const glm::dvec3 d(object_direction[i]);
-    const glm::dvec3 hit = origin + static_cast<double>(t_[p]) * d;
-    Rgb l0;
-    if (cached || kind_[p] != HitKind::kTerrain) {
-      // Float lighting from the per-sample normals (Heightfield::cache_shading); the position's
-      // radius and vertical in double, then float.
-      const glm::dvec3 from_centre = hit - earth::centre();
-      const double r = std::sqrt(glm::dot(from_centre, from_centre));
-      const glm::vec3 up(from_centre * (1.0 / r));
-      glm::vec3 normal = up;
-      Rgb albedo = ground_albedo_;
-      if (kind_[p] == HitKind::kTerrain) {
-        const glm::dvec2 m = terrain_->map_coordinates(hit);
-        terrain_->shading_at(m.x, m.y, normal, albedo);
-      }
-      l0 = lighting_.radiance(static_cast<float>(r - earth::kGroundRadius_m), up, normal, albedo, lit_[p] != 0, sun_f);
-    } else {
+    Rgb l0{l0_r[i], l0_g[i], l0_b[i]};
+    if (!cached && kind_[p] == HitKind::kTerrain) {
       SurfacePoint s;
-      s.position_world = hit;
+      s.position_world = origin + static_cast<double>(t_[p]) * glm::dvec3(object_direction[i]);
       s.sun_visible = lit_[p] != 0;
-      const glm::dvec2 m = terrain_->map_coordinates(hit);
+      const glm::dvec2 m = terrain_->map_coordinates(s.position_world);
       s.normal_world = terrain_->normal_at(m.x, m.y);
       s.albedo = terrain_->albedo_at(m.x, m.y);
       l0 = lighting_.radiance(s, sun_world);

@@ -48,23 +48,6 @@ SunSkyTable::Entry SunSkyTable::lookup(double altitude_m, double mu_s) const {
   return {a.sun * w00 + b.sun * w01 + c.sun * w10 + d.sun * w11, a.sky * w00 + b.sky * w01 + c.sky * w10 + d.sky * w11};
 }
 
-SunSkyTable::Entry SunSkyTable::lookup(float altitude_m, float mu_s) const {
-  const float max_alt = static_cast<float>(max_altitude_m_);
-  const float a = altitude_m / max_alt;
-  const float ua = std::sqrt(a > 0.0f ? (a < 1.0f ? a : 1.0f) : 0.0f) * (kAltitudes - 1);
-  static const float kMinTf = static_cast<float>(kMinT);
-  const float t = mu_s >= 0.0f ? std::sqrt(mu_s) : -std::sqrt(-mu_s);
-  const float m = (t - kMinTf) / (1.0f - kMinTf);
-  const float um = (m > 0.0f ? (m < 1.0f ? m : 1.0f) : 0.0f) * (kMuS - 1);
-  const int i = std::min(static_cast<int>(ua), kAltitudes - 2);
-  const int j = std::min(static_cast<int>(um), kMuS - 2);
-  const float fa = ua - i, fm = um - j;
-  const Entry* e = &values_[static_cast<std::size_t>(i) * kMuS + j];
-  const float w00 = (1 - fa) * (1 - fm), w01 = (1 - fa) * fm, w10 = fa * (1 - fm), w11 = fa * fm;
-  const Entry &a0 = e[0], &b = e[1], &c = e[kMuS], &d = e[kMuS + 1];
-  return {a0.sun * w00 + b.sun * w01 + c.sun * w10 + d.sun * w11, a0.sky * w00 + b.sky * w01 + c.sky * w10 + d.sky * w11};
-}
-
 Lighting::Lighting(const RadialSunFunction& sun_transmittance, const RadialSunFunction& sky_irradiance)
     : table_([&](double r, double mu_s) { return solar_irradiance_W_m2_nm() * sun_transmittance(r, mu_s); }, sky_irradiance, 60e3) {}
 
@@ -79,20 +62,6 @@ Rgb Lighting::radiance(const SurfacePoint& p, const glm::dvec3& sun_world) const
   Rgb e = irradiance.sky * static_cast<float>(sky_view);
   if (p.sun_visible && n_dot_s > 0.0) e += irradiance.sun * static_cast<float>(n_dot_s);
   return p.albedo * e * static_cast<float>(kInvPi);
-}
-
-}  // namespace skyrender
-
-namespace skyrender {
-
-Rgb Lighting::radiance(float altitude_m, const glm::vec3& up, const glm::vec3& normal, Rgb albedo, bool sun_visible, const glm::vec3& sun) const {
-  const float mu_s = up.x * sun.x + up.y * sun.y + up.z * sun.z;
-  const float n_dot_s = normal.x * sun.x + normal.y * sun.y + normal.z * sun.z;
-  const float sky_view = 0.5f * (1.0f + (normal.x * up.x + normal.y * up.y + normal.z * up.z));
-  const SunSkyTable::Entry irradiance = table_.lookup(altitude_m, mu_s);
-  Rgb e = irradiance.sky * sky_view;
-  if (sun_visible && n_dot_s > 0.0f) e += irradiance.sun * n_dot_s;
-  return albedo * e * static_cast<float>(kInvPi);
 }
 
 }  // namespace skyrender

@@ -35,8 +35,11 @@ class SunSkyTable {
   SunSkyTable() = default;
   SunSkyTable(const RadialSunFunction& sun, const RadialSunFunction& sky, double max_altitude_m);
   Entry lookup(double altitude_m, double mu_s) const;
-  // The same in float (the renderer's per-pixel path): the same grid and weights, float index math.
-  Entry lookup(float altitude_m, float mu_s) const;
+  // The renderer's form: lanes [0, n) of altitude_m, mu_s (n a multiple of FloatV's width), the
+  // same grid and weights with the index math in float on lanes, the four entries read per lane:
+  // into sun_* and sky_* (structure of arrays).
+  void lookup_lanes(const float* altitude_m, const float* mu_s, int n, float* sun_r, float* sun_g, float* sun_b, float* sky_r,
+                    float* sky_g, float* sky_b) const;
 
   // Altitudes: quadratic spacing, denser near the ground. mu_s in [kMinMuS, 1] through
   // t = sign(mu_s) sqrt(|mu_s|), uniform in t: denser near the horizon, where the sun's
@@ -48,6 +51,18 @@ class SunSkyTable {
  private:
   double max_altitude_m_ = 0.0;
   std::vector<Entry> values_;  // [altitude][mu_s]
+};
+
+// Surface points of one tile of the renderer, structure of arrays, for Lighting::radiance_lanes:
+// `count` used, padded by the caller to a multiple of kMaxFloatLanes (float_lanes.h) with copies.
+struct SurfaceLanes {
+  static constexpr int kCapacity = 256;  // one 16 x 16 tile
+  int count = 0;
+  alignas(32) float altitude_m[kCapacity];   // above the ground sphere
+  alignas(32) float up_x[kCapacity], up_y[kCapacity], up_z[kCapacity];  // unit local vertical
+  alignas(32) float normal_x[kCapacity], normal_y[kCapacity], normal_z[kCapacity];  // unit
+  alignas(32) float albedo_r[kCapacity], albedo_g[kCapacity], albedo_b[kCapacity];
+  alignas(32) float sun_visible[kCapacity];  // 1 or 0
 };
 
 struct SurfacePoint {
@@ -65,10 +80,10 @@ class Lighting {
 
   // L0 of a surface point lit by the sun in direction `sun_world` (unit, world frame).
   Rgb radiance(const SurfacePoint& p, const glm::dvec3& sun_world) const;
-  // The renderer's per-pixel form, in float: `altitude_m` the point's height above the ground
-  // sphere, `up` the unit local vertical there, `normal` unit, `sun` the unit direction to the
-  // sun. Agrees with radiance() to float precision (tested).
-  Rgb radiance(float altitude_m, const glm::vec3& up, const glm::vec3& normal, Rgb albedo, bool sun_visible, const glm::vec3& sun) const;
+  // The renderer's form, in float on FloatV lanes over lanes [0, padded count) of `s` (the table's
+  // four entries read lane by lane; `sun` the unit direction to the sun): L0 into r, g, b. The same
+  // bits whatever the lane width; agrees with radiance() to float precision (tested).
+  void radiance_lanes(const SurfaceLanes& s, const glm::vec3& sun, float* r, float* g, float* b) const;
   Rgb sun_irradiance(double altitude_m, double mu_s) const { return table_.lookup(altitude_m, mu_s).sun; }
   Rgb sky_irradiance(double altitude_m, double mu_s) const { return table_.lookup(altitude_m, mu_s).sky; }
 

@@ -33,22 +33,23 @@ struct Heightfield {
   void cache_gradients();
   // Per-sample shading data for the renderer, filled by cache_shading() (after the heights and the
   // albedo are final): the shading normal normal_at() gives at each sample (world frame, float,
-  // 12 bytes a sample), scaled to a unit component along the local vertical. shading_at() blends them and the albedo texture bilinearly in
-  // float: 4 + 4 reads and no curvature algebra per pixel.
+  // 12 bytes a sample), scaled to a unit component along the local vertical. shading_blend_at()
+  // blends them and the albedo texture bilinearly in float: 4 + 4 reads and no curvature algebra per pixel.
   std::vector<glm::vec3> normal_cache;
+  float shading_inv_spacing_ = 0.0f, shading_half_width_ = 0.0f, shading_half_height_ = 0.0f;  // shading_blend_at's grid, in float
   void cache_shading();
   bool has_shading_cache() const { return !normal_cache.empty() && normal_cache.size() == height_m.size(); }
-  // Unit normal (normalised bilinear blend of the sample normals) and albedo at a map point,
-  // clamped to the edge. Requires has_shading_cache().
-  void shading_at(double x_m, double y_m, glm::vec3& normal, Rgb& albedo_out) const {
-    const double u = std::clamp(x_m / spacing_m + 0.5 * (width - 1), 0.0, double(width - 1));
-    const double v = std::clamp(y_m / spacing_m + 0.5 * (height - 1), 0.0, double(height - 1));
+  // The bilinear blend of the sample normals (unnormalised: the renderer normalises a tile's normals
+  // on lanes, core/render/hit_geometry.h) and of the albedo at a map point, clamped to the edge, in
+  // float. Requires has_shading_cache().
+  void shading_blend_at(float x_m, float y_m, glm::vec3& normal_sum, Rgb& albedo_out) const {
+    const float u = std::clamp(x_m * shading_inv_spacing_ + shading_half_width_, 0.0f, float(width - 1));
+    const float v = std::clamp(y_m * shading_inv_spacing_ + shading_half_height_, 0.0f, float(height - 1));
     const int i0 = std::min(int(u), width - 2), j0 = std::min(int(v), height - 2);
-    const float fx = float(u - i0), fy = float(v - j0);
+    const float fx = u - float(i0), fy = v - float(j0);
     const float w00 = (1.0f - fx) * (1.0f - fy), w10 = fx * (1.0f - fy), w01 = (1.0f - fx) * fy, w11 = fx * fy;
     const std::size_t k = std::size_t(j0) * width + i0;
-    const glm::vec3 n = normal_cache[k] * w00 + normal_cache[k + 1] * w10 + normal_cache[k + width] * w01 + normal_cache[k + width + 1] * w11;
-    normal = n * (1.0f / std::sqrt(n.x * n.x + n.y * n.y + n.z * n.z));
+    normal_sum = normal_cache[k] * w00 + normal_cache[k + 1] * w10 + normal_cache[k + width] * w01 + normal_cache[k + width + 1] * w11;
     if (albedo.size() != height_m.size()) {
       albedo_out = default_albedo;
       return;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include <glm/geometric.hpp>
 
@@ -72,25 +73,52 @@ TEST(Lighting, TableMatchesTheSunTransmittanceItTabulates) {
 namespace skyrender {
 namespace {
 
-// The renderer's float form against the double one: the same table, float index arithmetic.
-TEST(Lighting, FloatFormAgreesWithTheDoubleOne) {
+// The renderer's lanes against the double form: the same table, float index arithmetic on lanes;
+// and the same bits whichever lane of a batch a point takes.
+TEST(Lighting, LanesAgreeWithTheDoubleForm) {
   const Lighting l([](double r, double mu) { return Spectrum(std::exp(-0.1 / std::max(mu + 0.35, 0.01)) * (1.0 + 1e-6 * (r - earth::kGroundRadius_m))); },
                    [](double r, double mu) { return Spectrum(0.01 * (1.2 + mu) * (1.0 + 2e-6 * (r - earth::kGroundRadius_m))); });
   double worst = 0.0;
-  for (int k = 0; k < 2000; ++k) {
-    const double alt = 20.0 + 97.0 * k;  // 20 m to 194 km: beyond the table's top too
-    const double zenith = (k % 97) * (1.8 / 96.0);  // 0 to 103 deg
-    const double az = k * 0.37;
-    const glm::dvec3 p = earth::map_to_world(1000.0 * std::cos(az), 800.0 * std::sin(az), alt);
-    const glm::dvec3 up = earth::up(p);
-    const glm::dvec3 sun = glm::normalize(std::cos(zenith) * up + std::sin(zenith) * glm::normalize(glm::cross(up, glm::dvec3(0.3, 1.0, 0.0))));
-    const glm::dvec3 n = glm::normalize(up + glm::dvec3(0.3 * std::sin(k * 1.3), 0.3 * std::cos(k * 0.7), 0.0));
-    SurfacePoint s{p, n, Rgb(0.1f, 0.2f, 0.3f), k % 3 != 0};
-    const Rgb d = l.radiance(s, sun);
-    const Rgb f = l.radiance(static_cast<float>(earth::altitude_m(p)), glm::vec3(up), glm::vec3(n), s.albedo, s.sun_visible, glm::vec3(sun));
-    ASSERT_TRUE(is_finite(f));
-    for (const auto& [a, b] : {std::pair{d.r, f.r}, std::pair{d.g, f.g}, std::pair{d.b, f.b}})
-      worst = std::max(worst, double(std::abs(a - b) / std::max(1e-6f, std::abs(a))));
+  std::vector<Rgb> first;
+  for (const glm::dvec3 sun_dir : {glm::dvec3(0.4, 0.2, 0.6), glm::dvec3(0.9, -0.3, 0.05), glm::dvec3(-0.2, 0.5, -0.1)}) {
+    const glm::dvec3 sun = glm::normalize(sun_dir);  // one sun for a batch, as a tile has
+    for (int pass = 0; pass < 2; ++pass) {  // the second pass takes the points in reverse lane order
+      SurfaceLanes s;
+      std::vector<Rgb> expected;
+      const int n = 250;  // not a multiple of the lanes: the padding copies the last point
+      for (int i = 0; i < n; ++i) {
+        const int k = pass == 0 ? i : n - 1 - i;
+        const double alt = 20.0 + 97.0 * 3 * k;  // 20 m to 72 km: beyond the table's top too
+        const double az = k * 0.37;
+        const glm::dvec3 p = earth::map_to_world(90e3 * std::cos(az), 70e3 * std::sin(az), alt);
+        const glm::dvec3 up = earth::up(p);
+        const glm::dvec3 nrm = glm::normalize(up + glm::dvec3(0.3 * std::sin(k * 1.3), 0.3 * std::cos(k * 0.7), 0.0));
+        const SurfacePoint sp{p, nrm, Rgb(0.1f, 0.2f, 0.3f), k % 3 != 0};
+        expected.push_back(l.radiance(sp, sun));
+        s.altitude_m[i] = static_cast<float>(earth::altitude_m(p));
+        s.up_x[i] = float(up.x), s.up_y[i] = float(up.y), s.up_z[i] = float(up.z);
+        s.normal_x[i] = float(nrm.x), s.normal_y[i] = float(nrm.y), s.normal_z[i] = float(nrm.z);
+        s.albedo_r[i] = sp.albedo.r, s.albedo_g[i] = sp.albedo.g, s.albedo_b[i] = sp.albedo.b;
+        s.sun_visible[i] = sp.sun_visible ? 1.0f : 0.0f;
+      }
+      s.count = n;
+      for (int i = n; i < SurfaceLanes::kCapacity; ++i) {
+        s.altitude_m[i] = s.altitude_m[n - 1], s.up_x[i] = s.up_x[n - 1], s.up_y[i] = s.up_y[n - 1], s.up_z[i] = s.up_z[n - 1];
+        s.normal_x[i] = s.normal_x[n - 1], s.normal_y[i] = s.normal_y[n - 1], s.normal_z[i] = s.normal_z[n - 1];
+        s.albedo_r[i] = s.albedo_r[n - 1], s.albedo_g[i] = s.albedo_g[n - 1], s.albedo_b[i] = s.albedo_b[n - 1];
+        s.sun_visible[i] = s.sun_visible[n - 1];
+      }
+      float r[SurfaceLanes::kCapacity], g[SurfaceLanes::kCapacity], b[SurfaceLanes::kCapacity];
+      l.radiance_lanes(s, glm::vec3(sun), r, g, b);
+      for (int i = 0; i < n; ++i) {
+        const Rgb f{r[i], g[i], b[i]}, d = expected[static_cast<std::size_t>(i)];
+        ASSERT_TRUE(is_finite(f)) << i;
+        for (const auto& [a, c] : {std::pair{d.r, f.r}, std::pair{d.g, f.g}, std::pair{d.b, f.b}})
+          worst = std::max(worst, double(std::abs(a - c) / std::max(1e-6f, std::abs(a))));
+        if (pass == 0) first.push_back(f);
+        else EXPECT_EQ(f, first[first.size() - n + static_cast<std::size_t>(n - 1 - i)]) << "point " << n - 1 - i << " in lane " << i;
+      }
+    }
   }
   EXPECT_LT(worst, 1e-3) << "worst relative difference";
 }

@@ -231,7 +231,8 @@ TEST(HeightfieldShading, CachedNormalsAndAlbedoAgreeWithTheExactOnes) {
     const double y = (std::fmod(k * 0.7548776662, 1.0) - 0.5) * hf.extent_y_m() * 1.02;
     glm::vec3 n;
     Rgb a;
-    hf.shading_at(x, y, n, a);
+    hf.shading_blend_at(static_cast<float>(x), static_cast<float>(y), n, a);
+    n = glm::normalize(n);
     const glm::dvec3 e = hf.normal_at(x, y);
     worst_deg = std::max(worst_deg, std::acos(std::min(1.0, glm::dot(glm::dvec3(n), e))) * 180.0 / 3.141592653589793);
     const Rgb ea = hf.albedo_at(x, y);
