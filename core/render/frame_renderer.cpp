@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/common/earth.h"
+#include "core/common/float4.h"
 #include "core/common/stopwatch.h"
 #include "core/render/hit_geometry.h"
 
@@ -59,19 +60,37 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   int sky_pixel[ViewBatch::kCapacity], object_pixel[ViewBatch::kCapacity];
   glm::vec3 object_direction[ViewBatch::kCapacity];  // world directions, for the hit points
   static_assert(kTile * kTile <= ViewBatch::kCapacity, "a tile must fit one batch");
+  // Four pixels of a row at a time: their directions (PixelDirections::row_of_4, the bits of
+  // operator()) and the sun-frame rotation on Float4 lanes (the same float operations in the same
+  // order as one pixel's), then each to its batch.
+  const Float4 fxx(fx.x), fxy(fx.y), fxz(fx.z), fyx(fy.x), fyy(fy.y), fyz(fy.z), fzx(fz.x), fzy(fz.y), fzz(fz.z);
   for (int y = y0; y < y1; ++y) {
-    for (int x = x0; x < x1; ++x) {
-      const std::size_t p = static_cast<std::size_t>(y) * width_ + x;
-      const glm::vec3 d = directions(x, y);
-      const float vx = fx.x * d.x + fx.y * d.y + fx.z * d.z, vy = fy.x * d.x + fy.y * d.y + fy.z * d.z,
-                  vz = fz.x * d.x + fz.y * d.y + fz.z * d.z;
-      if (kind_[p] == HitKind::kSky) {
-        sky_pixel[sky.count] = static_cast<int>(p);
-        sky.push(vx, vy, vz, 0.0f);
+    for (int x = x0; x < x1; x += 4) {
+      alignas(16) float wx[4], wy[4], wz[4], sx[4], sy[4], sz[4];
+      const int n = std::min(4, x1 - x);
+      if (n == 4) {
+        directions.row_of_4(x, y, wx, wy, wz);
       } else {
-        object_pixel[object.count] = static_cast<int>(p);
-        object_direction[object.count] = d;
-        object.push(vx, vy, vz, t_[p]);
+        for (int k = 0; k < n; ++k) {
+          const glm::vec3 d = directions(x + k, y);
+          wx[k] = d.x, wy[k] = d.y, wz[k] = d.z;
+        }
+        for (int k = n; k < 4; ++k) wx[k] = wx[0], wy[k] = wy[0], wz[k] = wz[0];
+      }
+      const Float4 dx = Float4::load(wx), dy = Float4::load(wy), dz = Float4::load(wz);
+      (fxx * dx + fxy * dy + fxz * dz).store(sx);
+      (fyx * dx + fyy * dy + fyz * dz).store(sy);
+      (fzx * dx + fzy * dy + fzz * dz).store(sz);
+      for (int k = 0; k < n; ++k) {
+        const std::size_t p = static_cast<std::size_t>(y) * width_ + x + k;
+        if (kind_[p] == HitKind::kSky) {
+          sky_pixel[sky.count] = static_cast<int>(p);
+          sky.push(sx[k], sy[k], sz[k], 0.0f);
+        } else {
+          object_pixel[object.count] = static_cast<int>(p);
+          object_direction[object.count] = glm::vec3(wx[k], wy[k], wz[k]);
+          object.push(sx[k], sy[k], sz[k], t_[p]);
+        }
       }
     }
   }
