@@ -160,7 +160,9 @@ void BM_RaycastPass(benchmark::State& state) {
   report(state, double(Fixture::kWidth) * Fixture::kHeight);
 }
 
-void BM_Frame(benchmark::State& state, const std::string& model_name) {
+// BM_Frame (the first frame again and again: no per-frame set-up) and BM_FrameInMotion (the
+// flight's frames in turn: every frame's altitude and sun differ from the last one's).
+void frames(benchmark::State& state, const std::string& model_name, bool in_motion) {
   tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
   Fixture& f = fixture();
   sr::FrameRenderer renderer(Fixture::kWidth, Fixture::kHeight, &f.terrain, f.tracer.get(), *f.lighting, true, sr::Rgb(0.1f));
@@ -174,58 +176,39 @@ void BM_Frame(benchmark::State& state, const std::string& model_name) {
     return;
   }
   sr::FrameImage image;
-  renderer.render(f.setup, *model, image);  // warm-up: the model's per-frame set-up happens here
-  double raycast_ms = 0, shade_ms = 0;
-  for (auto _ : state) {
-    const sr::FrameTimes t = renderer.render(f.setup, *model, image);
-    raycast_ms += t.raycast_ms, shade_ms += t.shade_ms;
-    state.SetIterationTime((t.raycast_ms + t.shade_ms) / 1000.0);
-  }
-  state.counters["raycast_ms"] = raycast_ms / double(state.iterations());
-  state.counters["shade_ms"] = shade_ms / double(state.iterations());
-}
-
-// Frame after frame of the flight: every frame's altitude and sun differ from the last one's.
-void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) {
-  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
-  Fixture& f = fixture();
-  sr::FrameRenderer renderer(Fixture::kWidth, Fixture::kHeight, &f.terrain, f.tracer.get(), *f.lighting, true, sr::Rgb(0.1f));
-  sr::ModelBuildOptions build;
-  build.atmosphere = f.scene.atmosphere;
-  std::unique_ptr<sr::AtmosphereModel> model;
-  try {
-    model = sr::make_model(model_name, build);
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    return;
-  }
-  sr::FrameImage image;
-  renderer.render(f.flight_setups.back(), *model, image);  // warm-up: tables built or loaded
+  // Warm-up: tables built or loaded, and (still) the model's per-frame set-up.
+  renderer.render(in_motion ? f.flight_setups.back() : f.setup, *model, image);
   const auto* reference = dynamic_cast<const sr::ReferenceModel*>(model.get());
   double raycast_ms = 0, shade_ms = 0, setup_ms = 0, radiances = 0, distance_sets = 0;
   std::size_t k = 0;
   for (auto _ : state) {
-    const sr::FrameSetup& setup = f.flight_setups[k++ % f.flight_setups.size()];
+    const sr::FrameSetup& setup = in_motion ? f.flight_setups[k++ % f.flight_setups.size()] : f.setup;
     const sr::FrameTimes t = renderer.render(setup, *model, image);
-    // The same frame again, conditions unchanged, right after: what the frame costs without the
-    // set-up (adjacent in time, so that the machine's drift cancels in the difference).
-    const sr::FrameTimes again = renderer.render(setup, *model, image);
     raycast_ms += t.raycast_ms, shade_ms += t.shade_ms;
-    setup_ms += (t.raycast_ms + t.shade_ms) - (again.raycast_ms + again.shade_ms);
-    if (reference) {
-      radiances += double(reference->view_table().radiances_computed());
-      distance_sets += double(reference->view_table().distance_sets_computed());
+    if (in_motion) {
+      // The same frame again, conditions unchanged, right after: what the frame costs without the
+      // set-up (adjacent in time, so that the machine's drift cancels in the difference).
+      const sr::FrameTimes again = renderer.render(setup, *model, image);
+      setup_ms += (t.raycast_ms + t.shade_ms) - (again.raycast_ms + again.shade_ms);
+      if (reference) {
+        radiances += double(reference->view_table().radiances_computed());
+        distance_sets += double(reference->view_table().distance_sets_computed());
+      }
     }
     state.SetIterationTime((t.raycast_ms + t.shade_ms) / 1000.0);
   }
-  state.counters["raycast_ms"] = raycast_ms / double(state.iterations());
-  state.counters["shade_ms"] = shade_ms / double(state.iterations());
-  state.counters["setup_ms"] = setup_ms / double(state.iterations());
+  const double n = double(state.iterations());
+  state.counters["raycast_ms"] = raycast_ms / n;
+  state.counters["shade_ms"] = shade_ms / n;
+  if (!in_motion) return;
+  state.counters["setup_ms"] = setup_ms / n;
   if (reference) {
-    state.counters["radiances"] = radiances / double(state.iterations());
-    state.counters["distance_sets"] = distance_sets / double(state.iterations());
+    state.counters["radiances"] = radiances / n;
+    state.counters["distance_sets"] = distance_sets / n;
   }
 }
+void BM_Frame(benchmark::State& state, const std::string& model_name) { frames(state, model_name, false); }
+void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) { frames(state, model_name, true); }
 
 // The demo's first frame rendered with `thesis` (what a flight writes), for the writers.
 const sr::FrameImage& rendered_frame() {
