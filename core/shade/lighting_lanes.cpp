@@ -27,7 +27,25 @@ void SunSkyTable::lookup_lanes(const float* altitude_m, const float* mu_s, int n
     const FloatV t = select(m >= zero, root, -root);
     const FloatV um = min(max((t - min_t) * inv_t_span, zero), one) * mu_nodes;
     const FloatV i = min(truncate(ua), last_i), j = min(truncate(um), last_j);
-    i.store(fi), j.store(fj), (ua - i).store(wa), (um - j).store(wm);
+    const FloatV fa = ua - i, fm = um - j;
+    if (all((i == FloatV(i.lane(0))) & (j == FloatV(j.lane(0))))) {
+      // Every lane in one cell (neighbouring pixels mostly are): its four entries read once and
+      // blended on the lanes, in the order of the per-lane blend below (the same bits).
+      const Entry* e = &values_[static_cast<std::size_t>(i.lane(0)) * kMuS + static_cast<std::size_t>(j.lane(0))];
+      const FloatV w00 = (one - fa) * (one - fm), w01 = (one - fa) * fm, w10 = fa * (one - fm), w11 = fa * fm;
+      const Entry &a0 = e[0], &b = e[1], &c = e[kMuS], &d = e[kMuS + 1];
+      auto blend = [&](float x00, float x01, float x10, float x11) {
+        return FloatV(x00) * w00 + FloatV(x01) * w01 + FloatV(x10) * w10 + FloatV(x11) * w11;
+      };
+      blend(a0.sun.r, b.sun.r, c.sun.r, d.sun.r).store(sun_r + l);
+      blend(a0.sun.g, b.sun.g, c.sun.g, d.sun.g).store(sun_g + l);
+      blend(a0.sun.b, b.sun.b, c.sun.b, d.sun.b).store(sun_b + l);
+      blend(a0.sky.r, b.sky.r, c.sky.r, d.sky.r).store(sky_r + l);
+      blend(a0.sky.g, b.sky.g, c.sky.g, d.sky.g).store(sky_g + l);
+      blend(a0.sky.b, b.sky.b, c.sky.b, d.sky.b).store(sky_b + l);
+      continue;
+    }
+    i.store(fi), j.store(fj), fa.store(wa), fm.store(wm);
     for (int k = 0; k < FloatV::kLanes; ++k) {
       const Entry* e = &values_[static_cast<std::size_t>(fi[k]) * kMuS + static_cast<std::size_t>(fj[k])];
       const float fa = wa[k], fm = wm[k];

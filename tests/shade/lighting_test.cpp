@@ -123,5 +123,39 @@ TEST(Lighting, LanesAgreeWithTheDoubleForm) {
   EXPECT_LT(worst, 1e-3) << "worst relative difference";
 }
 
+// Lanes that all fall in one cell of the sun/sky table take the shared-cell blend
+// (SunSkyTable::lookup_lanes): the same bits as when the same points share their vector with
+// points of other cells.
+TEST(Lighting, LanesInOneTableCellGiveTheBitsOfMixedLanes) {
+  const Lighting l([](double r, double mu) { return Spectrum(std::exp(-0.1 / std::max(mu + 0.35, 0.01)) * (1.0 + 1e-6 * (r - earth::kGroundRadius_m))); },
+                   [](double r, double mu) { return Spectrum(0.01 * (1.2 + mu) * (1.0 + 2e-6 * (r - earth::kGroundRadius_m))); });
+  const glm::vec3 sun = glm::normalize(glm::vec3(0.4f, 0.2f, 0.6f));
+  // Point k of 128: groups of eight neighbours (0.1 m and 1e-5 in up apart) around 16 places.
+  auto place = [](SurfaceLanes& s, int lane, int k, bool far) {
+    const int g = k / 8, m = k % 8;
+    const float alt = far ? 30000.0f + 700.0f * k : 500.0f + 1700.0f * g + 0.1f * m;
+    const glm::vec3 up = glm::normalize(glm::vec3(0.05f * g + 1e-5f * m, 0.02f * g, 1.0f));
+    s.altitude_m[lane] = alt;
+    s.up_x[lane] = up.x, s.up_y[lane] = up.y, s.up_z[lane] = up.z;
+    s.normal_x[lane] = up.x, s.normal_y[lane] = up.y, s.normal_z[lane] = up.z;
+    s.albedo_r[lane] = 0.1f, s.albedo_g[lane] = 0.2f, s.albedo_b[lane] = 0.3f;
+    s.sun_visible[lane] = 1.0f;
+  };
+  SurfaceLanes together, mixed;
+  together.count = 128;
+  for (int k = 0; k < 128; ++k) place(together, k, k, false);
+  for (int i = 128; i < SurfaceLanes::kCapacity; ++i) place(together, i, 127, false);
+  mixed.count = 256;
+  for (int k = 0; k < 128; ++k) place(mixed, 2 * k, k, false), place(mixed, 2 * k + 1, k, true);
+  float r1[SurfaceLanes::kCapacity], g1[SurfaceLanes::kCapacity], b1[SurfaceLanes::kCapacity];
+  float r2[SurfaceLanes::kCapacity], g2[SurfaceLanes::kCapacity], b2[SurfaceLanes::kCapacity];
+  l.radiance_lanes(together, sun, r1, g1, b1);
+  l.radiance_lanes(mixed, sun, r2, g2, b2);
+  for (int k = 0; k < 128; ++k) {
+    ASSERT_GT(r1[k], 0.0f) << k;
+    EXPECT_EQ(Rgb(r1[k], g1[k], b1[k]), Rgb(r2[2 * k], g2[2 * k], b2[2 * k])) << "point " << k;
+  }
+}
+
 }  // namespace
 }  // namespace skyrender
