@@ -58,7 +58,8 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   const bool aovs = image.aovs.any();
   ViewBatch sky, object;
   int sky_pixel[ViewBatch::kCapacity], object_pixel[ViewBatch::kCapacity];
-  glm::vec3 object_direction[ViewBatch::kCapacity];  // world directions, for the hit points
+  // The objects' world directions and hit distances, for their hit points (hit_geometry.h).
+  alignas(32) float obj_x[ViewBatch::kCapacity], obj_y[ViewBatch::kCapacity], obj_z[ViewBatch::kCapacity], obj_t[ViewBatch::kCapacity];
   static_assert(kTile * kTile <= ViewBatch::kCapacity, "a tile must fit one batch");
   // Four pixels of a row at a time: their directions (PixelDirections::row_of_4, the bits of
   // operator()) and the sun-frame rotation on Float4 lanes (the same float operations in the same
@@ -88,7 +89,7 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
           sky.push(sx[k], sy[k], sz[k], 0.0f);
         } else {
           object_pixel[object.count] = static_cast<int>(p);
-          object_direction[object.count] = glm::vec3(wx[k], wy[k], wz[k]);
+          obj_x[object.count] = wx[k], obj_y[object.count] = wy[k], obj_z[object.count] = wz[k], obj_t[object.count] = t_[p];
           object.push(sx[k], sy[k], sz[k], t_[p]);
         }
       }
@@ -117,17 +118,14 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
   // the exact normals) is lit point by point in double instead.
   const bool cached = terrain_ && terrain_->has_shading_cache();
   const int padded = object.padded_count();
-  alignas(32) float dx[ViewBatch::kCapacity], dy[ViewBatch::kCapacity], dz[ViewBatch::kCapacity], t[ViewBatch::kCapacity];
-  for (int i = 0; i < padded; ++i) {
-    const int k = std::min(i, object.count - 1);  // the padding repeats the last point
-    const glm::vec3& d = object_direction[k];
-    dx[i] = d.x, dy[i] = d.y, dz[i] = d.z, t[i] = t_[static_cast<std::size_t>(object_pixel[k])];
-  }
+  for (int i = object.count; i < padded; ++i)  // the padding repeats the last point
+    obj_x[i] = obj_x[object.count - 1], obj_y[i] = obj_y[object.count - 1], obj_z[i] = obj_z[object.count - 1],
+    obj_t[i] = obj_t[object.count - 1];
   SurfaceLanes surface;
   surface.count = object.count;
   alignas(32) float map_x[ViewBatch::kCapacity], map_y[ViewBatch::kCapacity];
-  hit_geometry_lanes(make_hit_geometry_frame(origin, !terrain_ || terrain_->follow_curvature), dx, dy, dz, t, padded, surface, map_x,
-                     map_y);
+  hit_geometry_lanes(make_hit_geometry_frame(origin, !terrain_ || terrain_->follow_curvature), obj_x, obj_y, obj_z, obj_t, padded,
+                     surface, map_x, map_y);
   for (int i = 0; i < padded; ++i) {
     const std::size_t p = static_cast<std::size_t>(object_pixel[std::min(i, object.count - 1)]);
     glm::vec3 normal(surface.up_x[i], surface.up_y[i], surface.up_z[i]);
@@ -146,7 +144,7 @@ void FrameRenderer::shade_tile(const PixelDirections& directions, const glm::dve
     Rgb l0{l0_r[i], l0_g[i], l0_b[i]};
     if (!cached && kind_[p] == HitKind::kTerrain) {
       SurfacePoint s;
-      s.position_world = origin + static_cast<double>(t_[p]) * glm::dvec3(object_direction[i]);
+      s.position_world = origin + static_cast<double>(t_[p]) * glm::dvec3(obj_x[i], obj_y[i], obj_z[i]);
       s.sun_visible = lit_[p] != 0;
       const glm::dvec2 m = terrain_->map_coordinates(s.position_world);
       s.normal_world = terrain_->normal_at(m.x, m.y);

@@ -140,9 +140,9 @@ void Heightfield::cache_shading() {
   normal_cache.clear();
   if (!has_cells(*this)) return;
   normal_cache.resize(height_m.size());
-  shading_inv_spacing_ = static_cast<float>(1.0 / spacing_m);
-  shading_half_width_ = static_cast<float>(0.5 * (width - 1));
-  shading_half_height_ = static_cast<float>(0.5 * (height - 1));
+  shading_inv_spacing = static_cast<float>(1.0 / spacing_m);
+  shading_half_width = static_cast<float>(0.5 * (width - 1));
+  shading_half_height = static_cast<float>(0.5 * (height - 1));
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {
       const double x = (i - 0.5 * (width - 1)) * spacing_m, y = (j - 0.5 * (height - 1)) * spacing_m;

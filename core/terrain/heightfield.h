@@ -36,15 +36,15 @@ struct Heightfield {
   // 12 bytes a sample), scaled to a unit component along the local vertical. shading_blend_at()
   // blends them and the albedo texture bilinearly in float: 4 + 4 reads and no curvature algebra per pixel.
   std::vector<glm::vec3> normal_cache;
-  float shading_inv_spacing_ = 0.0f, shading_half_width_ = 0.0f, shading_half_height_ = 0.0f;  // shading_blend_at's grid, in float
+  float shading_inv_spacing = 0.0f, shading_half_width = 0.0f, shading_half_height = 0.0f;  // shading_blend_at's grid, in float
   void cache_shading();
   bool has_shading_cache() const { return !normal_cache.empty() && normal_cache.size() == height_m.size(); }
   // The bilinear blend of the sample normals (unnormalised: the renderer normalises a tile's normals
   // on lanes, core/render/hit_geometry.h) and of the albedo at a map point, clamped to the edge, in
   // float. Requires has_shading_cache().
   void shading_blend_at(float x_m, float y_m, glm::vec3& normal_sum, Rgb& albedo_out) const {
-    const float u = std::clamp(x_m * shading_inv_spacing_ + shading_half_width_, 0.0f, float(width - 1));
-    const float v = std::clamp(y_m * shading_inv_spacing_ + shading_half_height_, 0.0f, float(height - 1));
+    const float u = std::clamp(x_m * shading_inv_spacing + shading_half_width, 0.0f, float(width - 1));
+    const float v = std::clamp(y_m * shading_inv_spacing + shading_half_height, 0.0f, float(height - 1));
     const int i0 = std::min(int(u), width - 2), j0 = std::min(int(v), height - 2);
     const float fx = u - float(i0), fy = v - float(j0);
     const float w00 = (1.0f - fx) * (1.0f - fy), w10 = fx * (1.0f - fy), w01 = (1.0f - fx) * fy, w11 = fx * fy;
