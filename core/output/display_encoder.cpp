@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
+#include "core/output/display_table_lanes.h"
 
 namespace OCIO = OCIO_NAMESPACE;
 
@@ -54,7 +55,7 @@ struct DisplayEncoder::Impl {
   OCIO::ConstConfigRcPtr config;
   OCIO::ConstCPUProcessorRcPtr cpu;
   Shaper shaper;
-  std::vector<float> table;  // [r][g][b][3] of shaped outputs; empty: the exact path only
+  std::vector<float> table;  // [r][g][b][4] of shaped outputs (R, G, B, 0); empty: the exact path only
   // The output shaper: the table holds out_shape(clamp(OCIO value, 0, 1)), interpolated, then
   // turned into the 8-bit code by `codes` (65536 steps of the shaped value). The sRGB decoding
   // makes an sRGB-encoded display's values linear-light, where the ACES output transform's
@@ -66,6 +67,7 @@ struct DisplayEncoder::Impl {
   double check_error = 0.0;
   std::vector<std::uint8_t> exact_cell;  // [(N-1)^3]: 1 where the cell takes the exact path
   double exact_fraction = 0.0;
+  DisplayTableView view;  // the above, for the eight-lane look-up
 
   static float shape(OutShape o, float v) {
     const float c = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;
@@ -100,7 +102,7 @@ struct DisplayEncoder::Impl {
   }
   void interpolate(int ir, int ig, int ib, float fr, float fg, float fb, float* out) const {
     constexpr int N = kTableSize;
-    constexpr int sr = N * N * 3, sg = N * 3, sb = 3;
+    constexpr int sr = N * N * 4, sg = N * 4, sb = 4;
     const float* c000 = &table[static_cast<std::size_t>(ir) * sr + ig * sg + ib * sb];
     const float* c111 = c000 + sr + sg + sb;
     const float *c1, *c2;
@@ -127,10 +129,11 @@ struct DisplayEncoder::Impl {
 
   void fill_table(OutShape o, const std::vector<float>& raw) {
     out_shape = o;
-    table.resize(raw.size());
-    for (std::size_t i = 0; i < raw.size(); ++i) table[i] = shape(o, raw[i]);
-    codes.resize(65536);
-    for (std::size_t i = 0; i < codes.size(); ++i) codes[i] = to_code(unshape(o, static_cast<float>(i) / kCodeSteps));
+    // Four floats a node (the fourth 0): one aligned 16-byte load a corner for the lanes.
+    table.assign(raw.size() / 3 * 4, 0.0f);
+    for (std::size_t i = 0; i < raw.size(); ++i) table[i / 3 * 4 + i % 3] = shape(o, raw[i]);
+    codes.assign(65536 + 3, 0);  // 3 bytes of padding: the lanes read 32 bits at a byte
+    for (std::size_t i = 0; i < 65536; ++i) codes[i] = to_code(unshape(o, static_cast<float>(i) / kCodeSteps));
   }
 
   void build_table() {
@@ -184,6 +187,15 @@ struct DisplayEncoder::Impl {
     }
     fill_table(best_shape, raw);
     exact_fraction = static_cast<double>(best) / flags.size();
+    exact_cell.resize(flags.size() + 3, 0);  // padding, as the codes'
+    view.table = table.data();
+    view.exact_cell = exact_cell.data();
+    view.codes = codes.data();
+    view.shaper_b0 = shaper.b0;
+    view.shaper_offset = shaper.offset;
+    view.shaper_to_u = Shaper::kToU;
+    view.size = kTableSize;
+    view.domain_max = kTableMax;
     // The check: points anywhere in the cells (a fixed pseudo-random sequence), the table's codes
     // against OCIO's where the table answers.
     constexpr int kChecks = 32768;
@@ -263,6 +275,14 @@ DisplayEncoder::~DisplayEncoder() = default;
 double DisplayEncoder::exposure_scale_for_ev100(double ev100) { return 1.0 / (1.2 * std::exp2(ev100)); }
 
 void DisplayEncoder::encode(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8) const {
+  encode_table(image, exposure_scale, rgb8, display_table_lanes_available());
+}
+
+void DisplayEncoder::encode_one_at_a_time(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8) const {
+  encode_table(image, exposure_scale, rgb8, false);
+}
+
+void DisplayEncoder::encode_table(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8, bool lanes) const {
   if (!uses_table()) return encode_exact(image, exposure_scale, rgb8);
   rgb8.resize(static_cast<std::size_t>(image.width) * image.height * 3);
   const float scale = static_cast<float>(exposure_scale);
@@ -271,23 +291,27 @@ void DisplayEncoder::encode(const FrameImage& image, double exposure_scale, std:
     std::vector<int> outside_x;
     for (int y = rows.begin(); y < rows.end(); ++y) {
       std::uint8_t* out = &rgb8[static_cast<std::size_t>(y) * image.width * 3];
+      const Rgb* row = &image.pixels[static_cast<std::size_t>(y) * image.width];
       outside.clear(), outside_x.clear();
-      for (int x = 0; x < image.width; ++x) {
-        const Rgb& c = image.at(x, y);
+      // One pixel: the table, or OCIO with the row's other pixels outside the table.
+      const auto one = [&](int x) {
+        const Rgb& c = row[x];
         const float r = c.r * scale, g = c.g * scale, b = c.b * scale;
-        if (!impl_->in_table(r, g, b)) {
-          outside.insert(outside.end(), {r, g, b});
-          outside_x.push_back(x);
-          continue;
-        }
         float v[3];
-        if (!impl_->lookup(r, g, b, v)) {
+        if (!impl_->in_table(r, g, b) || !impl_->lookup(r, g, b, v)) {
           outside.insert(outside.end(), {r, g, b});
           outside_x.push_back(x);
-          continue;
+          return;
         }
         out[3 * x + 0] = impl_->code_of(v[0]), out[3 * x + 1] = impl_->code_of(v[1]), out[3 * x + 2] = impl_->code_of(v[2]);
+      };
+      int x = 0;
+      if (lanes) {
+        for (; x + 8 <= image.width; x += 8)
+          for (std::uint32_t left = display_table_lookup8(impl_->view, row + x, scale, out + 3 * x); left != 0; left &= left - 1)
+            one(x + __builtin_ctz(left));
       }
+      for (; x < image.width; ++x) one(x);
       if (outside_x.empty()) continue;
       OCIO::PackedImageDesc desc(outside.data(), static_cast<long>(outside_x.size()), 1, 3);
       impl_->cpu->apply(desc);

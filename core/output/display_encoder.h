@@ -8,10 +8,12 @@
 //    output transform at ~200-450 ns a pixel on the project's machine (the optimised CPU processor
 //    and an F32 -> UINT8 processor are within 20 % of it, measured, docs/performance.md): 0.2-0.4 s
 //    of CPU a 1280x720 frame.
-//  * table (encode, the default when it passes its check): an 85^3 RGB table (7.4 MB) of the same
-//    OCIO processor, evaluated once at construction, over a shaper that is the float's own bit
-//    pattern (a piecewise-linear log2 with a node every quarter octave: cheap, monotone, exact to
-//    invert), read by tetrahedral interpolation of sRGB-decoded (or, if closer, plain) outputs.
+//  * table (encode, the default when it passes its check): an 85^3 RGB table (9.8 MB, four
+//    floats a node) of the same OCIO processor, evaluated once at construction, over a shaper
+//    that is the float's own bit pattern (a piecewise-linear log2 with a node every quarter
+//    octave: cheap, monotone, exact to invert), read by tetrahedral interpolation of
+//    sRGB-decoded (or, if closer, plain) outputs, eight pixels at a time where the build has
+//    AVX2 (display_table_lanes.h; the same bytes).
 //    Inputs outside the table's domain (a channel above kTableMax, below 0, or not finite) and
 //    the cells whose centre misses OCIO by more than half a code take the exact path. At
 //    construction the table is checked against OCIO at points between its nodes (deterministic,
@@ -40,6 +42,9 @@ class DisplayEncoder {
 
   // The table path where it passed its check, else the exact one.
   void encode(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8) const;
+  // The table path one pixel at a time: the same bytes as encode(), whose eight-lane look-up
+  // (display_table_lanes.h) it checks in the tests.
+  void encode_one_at_a_time(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8) const;
   // Every pixel through OCIO.
   void encode_exact(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8) const;
 
@@ -60,6 +65,7 @@ class DisplayEncoder {
   static constexpr double kMaxTableCodeError = 3.0;
 
  private:
+  void encode_table(const FrameImage& image, double exposure_scale, std::vector<std::uint8_t>& rgb8, bool lanes) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -56,23 +56,37 @@ std::string chlist(const std::vector<ExrChannel>& sorted) {
 
 int lines_per_block(ExrCompression c) { return c == ExrCompression::kZip ? 16 : 1; }
 
-// OpenEXR's ZIP preprocessing of a block of raw bytes: the even-indexed bytes, then the odd ones
-// (the low and high bytes of the halves apart), then each byte replaced by its difference from
-// the previous one plus 128 (modulo 256).
-void reorder_and_predict(const std::uint8_t* raw, std::size_t n, std::uint8_t* out) {
-  std::uint8_t* t1 = out;
-  std::uint8_t* t2 = out + (n + 1) / 2;
-  for (std::size_t i = 0; i < n; i += 2) {
-    *t1++ = raw[i];
-    if (i + 1 < n) *t2++ = raw[i + 1];
-  }
-  int previous = n > 0 ? out[0] : 0;
-  for (std::size_t i = 1; i < n; ++i) {
-    const int d = int(out[i]) - previous + (128 + 256);
-    previous = out[i];
-    out[i] = static_cast<std::uint8_t>(d);
-  }
+// The values of one channel across a line, from interleaved pixels `pixel_bytes` apart; a fixed
+// size per call so that each copy is one load and one store.
+template <std::size_t kSize>
+std::uint8_t* copy_channel(const std::uint8_t* in, std::size_t pixel_bytes, int width, std::uint8_t* out) {
+  for (int x = 0; x < width; ++x, in += pixel_bytes, out += kSize) std::memcpy(out, in, kSize);
+  return out;
 }
+
+}  // namespace
+
+void zip_preprocess(const std::uint8_t* raw, std::size_t n, std::uint8_t* split, std::uint8_t* out) {
+  // The reordering: even-indexed bytes to the first half, odd-indexed to the second (written as
+  // 16-bit words so that the compiler keeps it on vector registers).
+  const std::size_t half = (n + 1) / 2, pairs = n / 2;
+  std::uint8_t* __restrict t1 = split;
+  std::uint8_t* __restrict t2 = split + half;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    std::uint16_t w;
+    std::memcpy(&w, raw + 2 * i, 2);
+    t1[i] = static_cast<std::uint8_t>(w);
+    t2[i] = static_cast<std::uint8_t>(w >> 8);
+  }
+  if (n % 2) t1[pairs] = raw[n - 1];
+  // The predictor, from the reordered bytes (a second buffer: no loop-carried dependence).
+  if (n > 0) out[0] = split[0];
+  const std::uint8_t* __restrict t = split;
+  std::uint8_t* __restrict o = out;
+  for (std::size_t i = 1; i < n; ++i) o[i] = static_cast<std::uint8_t>(t[i] - t[i - 1] + 128);
+}
+
+namespace {
 
 struct CompressorDeleter {
   void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
@@ -153,7 +167,7 @@ std::string encode_exr(int width, int height, const std::vector<ExrChannel>& cha
     if (!compressor) throw RunError("EXR: cannot allocate a compressor");
   }
   const std::size_t line_bytes = pixel_bytes * width;
-  std::vector<std::uint8_t> raw(line_bytes * lines), predicted(raw.size()), packed;
+  std::vector<std::uint8_t> raw(line_bytes * lines), split(raw.size()), predicted(raw.size()), packed;
   if (compressor) packed.resize(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
   for (int b = 0; b < blocks; ++b) {
     const int y0 = b * lines, y1 = std::min(height, y0 + lines);
@@ -162,16 +176,16 @@ std::string encode_exr(int width, int height, const std::vector<ExrChannel>& cha
     for (int y = y0; y < y1; ++y) {
       const std::uint8_t* line = pixels.data() + static_cast<std::size_t>(y) * line_bytes;
       for (std::size_t k = 0; k < sorted.size(); ++k) {
-        const std::size_t c = order[k], size = channels[c].bytes();
+        const std::size_t c = order[k];
         const std::uint8_t* in = line + offset[c];
-        for (int x = 0; x < width; ++x, in += pixel_bytes, o += size) std::memcpy(o, in, size);
+        o = channels[c].bytes() == 2 ? copy_channel<2>(in, pixel_bytes, width, o) : copy_channel<4>(in, pixel_bytes, width, o);
       }
     }
     const std::size_t raw_size = static_cast<std::size_t>(o - raw.data());
     const std::uint8_t* data = raw.data();
     std::size_t data_size = raw_size;
     if (compressor) {
-      reorder_and_predict(raw.data(), raw_size, predicted.data());
+      zip_preprocess(raw.data(), raw_size, split.data(), predicted.data());
       const std::size_t n = libdeflate_zlib_compress(compressor.get(), predicted.data(), raw_size, packed.data(), packed.size());
       // A block that does not shrink is stored raw (the reader tells them apart by the size).
       if (n > 0 && n < raw_size) data = packed.data(), data_size = n;

@@ -39,6 +39,11 @@ enum class ExrCompression : int { kNone = 0, kZips = 2, kZip = 3 };  // the file
 // (interleaved, little-endian, half or float32). The file stores the channels sorted by name
 // and the attributes sorted by name (as OpenEXR's own writer does); a later attribute of the
 // same name replaces an earlier one. Throws RunError on sizes that do not match.
+// OpenEXR's preprocessing of a ZIP block's `n` raw bytes into `out` (`split`: n bytes of scratch):
+// the even-indexed bytes, then the odd ones (the low and high bytes of the halves apart), then each
+// byte but the first replaced by its difference from the one before plus 128, modulo 256.
+void zip_preprocess(const std::uint8_t* raw, std::size_t n, std::uint8_t* split, std::uint8_t* out);
+
 std::string encode_exr(int width, int height, const std::vector<ExrChannel>& channels, const std::vector<std::uint8_t>& pixels,
                        const std::vector<ExrAttribute>& attributes, ExrCompression compression);
 

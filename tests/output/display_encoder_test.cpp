@@ -78,5 +78,33 @@ TEST(DisplayTable, BytesDoNotDependOnTheRowSplit) {
   EXPECT_TRUE(std::equal(b.begin(), b.end(), a.begin() + static_cast<std::ptrdiff_t>(b.size())));
 }
 
+// The eight-lane look-up (AVX2 builds) against the same table read one pixel at a time: the same
+// bytes, on the wide-range frame (pixels outside the domain and in exact cells among the lanes),
+// plus rows of grey and of two equal channels (the tetrahedron's ties) and a width that leaves a
+// tail of fewer than eight pixels.
+TEST(DisplayTable, EightLanesGiveTheBytesOfOnePixelAtATime) {
+  for (const char* view : {"Tone-mapped", "Standard"}) {
+    SCOPED_TRACE(view);
+    const DisplayEncoder encoder("", "sRGB", view);
+    ASSERT_TRUE(encoder.uses_table());
+    const FrameImage wide = wide_range_frame();
+    FrameImage image(wide.width - 3, wide.height + 2);
+    for (int y = 0; y < wide.height; ++y)
+      for (int x = 0; x < image.width; ++x) image.at(x, y) = wide.at(x, y);
+    for (int x = 0; x < image.width; ++x) {
+      const float l = std::pow(10.0f, -3.0f + 9.0f * x / (image.width - 1));
+      image.at(x, wide.height) = Rgb(l, l, l);
+      image.at(x, wide.height + 1) = Rgb(l, 0.5f * l, l);
+    }
+    std::vector<std::uint8_t> lanes, one;
+    encoder.encode(image, 0.001, lanes);
+    encoder.encode_one_at_a_time(image, 0.001, one);
+    ASSERT_EQ(lanes.size(), one.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < lanes.size(); ++i) differ += lanes[i] != one[i];
+    EXPECT_EQ(differ, 0u) << "of " << lanes.size() << " codes";
+  }
+}
+
 }  // namespace
 }  // namespace skyrender

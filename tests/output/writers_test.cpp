@@ -17,6 +17,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "core/common/error.h"
+#include "core/output/exr_encoder.h"
 #include "core/output/half_conversion.h"
 #include "core/output/image_writers.h"
 #include "core/output/run_log.h"
@@ -155,6 +156,25 @@ TEST(ExrWriter, OwnEncoderReadsBackAsOpenExrsOwnWriter) {
       EXPECT_EQ(b, a);
       EXPECT_EQ(got.attributes.at("compression").substr(got.attributes.at("compression").find(' ') + 1), compression);
     }
+  }
+}
+
+// The ZIP preprocessing, written for the vector registers, against OpenEXR's definition applied
+// byte by byte (reorder, then predict in place from the byte before), on odd and even sizes, the
+// sizes around a vector's width included, and on bytes of every value.
+TEST(ExrWriter, ZipPreprocessIsOpenExrsReorderAndPredictor) {
+  std::uint32_t state = 99;
+  for (std::size_t n : {0u, 1u, 2u, 3u, 15u, 16u, 17u, 31u, 32u, 33u, 63u, 64u, 65u, 1001u, 30720u}) {
+    SCOPED_TRACE(n);
+    std::vector<std::uint8_t> raw(n);
+    for (auto& b : raw) b = static_cast<std::uint8_t>((state = state * 1664525u + 1013904223u) >> 24);
+    std::vector<std::uint8_t> expected(n);
+    std::size_t t1 = 0, t2 = (n + 1) / 2;
+    for (std::size_t i = 0; i < n; ++i) expected[i % 2 ? t2++ : t1++] = raw[i];
+    for (std::size_t i = n; i-- > 1;) expected[i] = static_cast<std::uint8_t>(int(expected[i]) - int(expected[i - 1]) + 128);
+    std::vector<std::uint8_t> split(n), got(n);
+    zip_preprocess(raw.data(), n, split.data(), got.data());
+    EXPECT_EQ(got, expected);
   }
 }
 
