@@ -68,8 +68,9 @@ endforeach()
 
 # Debian bug 2: OpenColorIO 2.1's CMake config sits in share/cmake/ (never found) and computes a
 # wrong prefix when pointed at; pkg-config works. Keep the CONFIG attempt for other systems.
-# libdeflate (Debian libdeflate-dev) compresses the PNGs: 2x faster than zlib at level 1 and a
-# smaller file (docs/performance.md, "Writing").
+# libdeflate (Debian libdeflate-dev): the PNGs' and EXRs' deflate at the scenes' levels 2-9 (2x
+# faster than zlib at level 1 and smaller files), the streams' Adler-32, and the tests' inflater
+# (docs/performance.md, "Writing").
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET GLOBAL libdeflate>=1.10)
 find_package(OpenColorIO 2.1 CONFIG QUIET)

@@ -47,6 +47,7 @@ void read_output(YamlMap m, OutputSettings& o) {
   o.height = m.integer("height", o.height, kMinFrameSide_px, kMaxFrameSide_px);
   if (const auto why = frame_size_problem(o.width, o.height)) m.fail_at(m.node("height"), "height", *why);
   o.exr_compression = m.choice("exr_compression", o.exr_compression, {"none", "piz", "zip", "zips", "rle", "dwaa", "b44"});
+  o.exr_zip_level = m.integer("exr_zip_level", o.exr_zip_level, 1, 9);
   o.png_compression_level = m.integer("png_compression_level", o.png_compression_level, 0, 9);
   if (m.has("aovs")) {
     const YAML::Node n = m.node("aovs");

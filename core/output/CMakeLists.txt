@@ -15,6 +15,6 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_
 
 # The display table's eight-lane look-up: AVX2 where the build has it (top CMakeLists.txt).
 set_source_files_properties(display_table_lanes.cpp PROPERTIES COMPILE_OPTIONS "${SKYRENDER_KERNEL_OPTIONS}")
-add_library(sr_output STATIC image_writers.cpp exr_encoder.cpp half_conversion.cpp png_writer.cpp display_encoder.cpp display_table_lanes.cpp run_log.cpp ${_ocio_cpp})
+add_library(sr_output STATIC image_writers.cpp exr_encoder.cpp deflate_encoder.cpp half_conversion.cpp png_writer.cpp display_encoder.cpp display_table_lanes.cpp run_log.cpp ${_ocio_cpp})
 target_link_libraries(sr_output PUBLIC sr_common OpenImageIO::OpenImageIO OpenColorIO::OpenColorIO TBB::tbb
                       PRIVATE PkgConfig::LIBDEFLATE skyrender_warnings)

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/common/error.h"
+#include "core/output/deflate_encoder.h"
 
 namespace skyrender {
 namespace {
@@ -64,6 +65,10 @@ std::uint8_t* copy_channel(const std::uint8_t* in, std::size_t pixel_bytes, int 
   return out;
 }
 
+struct CompressorDeleter {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+
 }  // namespace
 
 void zip_preprocess(const std::uint8_t* raw, std::size_t n, std::uint8_t* split, std::uint8_t* out) {
@@ -88,10 +93,6 @@ void zip_preprocess(const std::uint8_t* raw, std::size_t n, std::uint8_t* split,
 
 namespace {
 
-struct CompressorDeleter {
-  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
-
 }  // namespace
 
 ExrAttribute exr_string(const std::string& name, const std::string& text) { return {name, "string", text}; }
@@ -112,7 +113,7 @@ ExrAttribute exr_floats(const std::string& name, const std::vector<float>& v) {
 }
 
 std::string encode_exr(int width, int height, const std::vector<ExrChannel>& channels, const std::vector<std::uint8_t>& pixels,
-                       const std::vector<ExrAttribute>& attributes, ExrCompression compression) {
+                       const std::vector<ExrAttribute>& attributes, ExrCompression compression, int zip_level) {
   std::size_t pixel_bytes = 0;
   for (const ExrChannel& c : channels) pixel_bytes += c.bytes();
   if (width <= 0 || height <= 0 || channels.empty() || pixels.size() != pixel_bytes * width * height)
@@ -161,14 +162,14 @@ std::string encode_exr(int width, int height, const std::vector<ExrChannel>& cha
   // Room for the blocks (their headers and raw data; a guess of a quarter of that compressed).
   const std::size_t raw_total = pixels.size() + 8 * static_cast<std::size_t>(blocks);
   out.reserve(out.size() + (compression == ExrCompression::kNone ? raw_total : raw_total / 4));
+  const bool compress = compression != ExrCompression::kNone;
   std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
-  if (compression != ExrCompression::kNone) {
-    compressor.reset(libdeflate_alloc_compressor(1));  // zlib level 1, as the frames' zip always was
+  if (compress && zip_level != 1) {
+    compressor.reset(libdeflate_alloc_compressor(std::clamp(zip_level, 0, 12)));
     if (!compressor) throw RunError("EXR: cannot allocate a compressor");
   }
   const std::size_t line_bytes = pixel_bytes * width;
   std::vector<std::uint8_t> raw(line_bytes * lines), split(raw.size()), predicted(raw.size()), packed;
-  if (compressor) packed.resize(libdeflate_zlib_compress_bound(compressor.get(), raw.size()));
   for (int b = 0; b < blocks; ++b) {
     const int y0 = b * lines, y1 = std::min(height, y0 + lines);
     // Each line: every channel's values across the line, channel after channel.
@@ -184,11 +185,18 @@ std::string encode_exr(int width, int height, const std::vector<ExrChannel>& cha
     const std::size_t raw_size = static_cast<std::size_t>(o - raw.data());
     const std::uint8_t* data = raw.data();
     std::size_t data_size = raw_size;
-    if (compressor) {
+    if (compress) {
       zip_preprocess(raw.data(), raw_size, split.data(), predicted.data());
-      const std::size_t n = libdeflate_zlib_compress(compressor.get(), predicted.data(), raw_size, packed.data(), packed.size());
+      packed.clear();
+      if (compressor) {
+        packed.resize(libdeflate_zlib_compress_bound(compressor.get(), raw_size));
+        packed.resize(libdeflate_zlib_compress(compressor.get(), predicted.data(), raw_size, packed.data(), packed.size()));
+        if (packed.empty()) packed.resize(raw_size);  // failed: stored raw below
+      } else {
+        zlib_compress_fast(predicted.data(), raw_size, packed);
+      }
       // A block that does not shrink is stored raw (the reader tells them apart by the size).
-      if (n > 0 && n < raw_size) data = packed.data(), data_size = n;
+      if (packed.size() < raw_size) data = packed.data(), data_size = packed.size();
     }
     const std::uint64_t at = out.size();
     std::memcpy(out.data() + table_at + 8 * static_cast<std::size_t>(b), &at, 8);

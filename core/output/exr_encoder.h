@@ -1,7 +1,7 @@
 #pragma once
 // The EXR encoder of the frames: a single-part scanline OpenEXR file (version 2), uncompressed
 // or ZIP-compressed (the OpenEXR byte reordering and delta predictor, then one zlib stream per
-// block compressed by libdeflate, as the PNG writer's), from pixels already in the file's
+// block from the project's deflate encoder, deflate_encoder.h), from pixels already in the file's
 // channel formats. Why our own: OIIO 2.4 with OpenEXR 3.1 spent 43 ms of CPU on a 1280x720 half
 // RGB frame with zip at zlib level 1, and 25 ms with no compression at all (its copies through
 // the frame buffer); this encoder 26-30 and 8-9 ms (docs/performance.md, "Writing"). The file
@@ -44,7 +44,8 @@ enum class ExrCompression : int { kNone = 0, kZips = 2, kZip = 3 };  // the file
 // byte but the first replaced by its difference from the one before plus 128, modulo 256.
 void zip_preprocess(const std::uint8_t* raw, std::size_t n, std::uint8_t* split, std::uint8_t* out);
 
+// zip_level (zip and zips): 1, the fast encoder (deflate_encoder.h); 2-12, libdeflate at that level.
 std::string encode_exr(int width, int height, const std::vector<ExrChannel>& channels, const std::vector<std::uint8_t>& pixels,
-                       const std::vector<ExrAttribute>& attributes, ExrCompression compression);
+                       const std::vector<ExrAttribute>& attributes, ExrCompression compression, int zip_level = 1);
 
 }  // namespace skyrender

@@ -200,10 +200,10 @@ void write_exr_with_oiio(const std::string& path, int width, int height, const E
 
 }  // namespace
 
-void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression) {
+void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression, int zip_level) {
   const ExrPixels p = image.aovs.any() ? aov_pixels(image) : beauty_pixels(image);
-  // none, zip and zips: our encoder (exr_encoder.h); zip and zips at deflate level 1, on rendered
-  // frames smaller and cheaper than piz (docs/performance.md, "Writing"). The others: OIIO's.
+  // none, zip and zips: our encoder (exr_encoder.h); zip and zips on rendered frames smaller and
+  // cheaper than piz (docs/performance.md, "Writing"). The others: OIIO's.
   static const std::map<std::string, ExrCompression> kOwn = {
       {"none", ExrCompression::kNone}, {"zip", ExrCompression::kZip}, {"zips", ExrCompression::kZips}};
   const auto own = kOwn.find(compression);
@@ -212,7 +212,7 @@ void write_exr(const std::string& path, const FrameImage& image, const Metadata&
     return;
   }
   write_file_atomically(path, encode_exr(image.width, image.height, p.channels, p.bytes, exr_attributes(exr_metadata(metadata, p.notes)),
-                                         own->second));
+                                         own->second, zip_level));
 }
 
 FrameImage read_image(const std::string& path, Metadata* metadata) {

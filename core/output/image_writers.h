@@ -16,13 +16,16 @@ namespace skyrender {
 inline constexpr float kExrUnit_cd_m2 = 1000.0f;
 inline constexpr float kExrHalfMax = 65504.0f;  // the largest finite half: where EXR values clamp
 
-// compression: "zip" (the default: deflate level 1 on 16-line blocks, exr_encoder.h), "zips", "none"
-// (also ours), "piz", "rle", "dwaa", "b44" (through OIIO)
+// compression: "zip" (the default: deflate on 16-line blocks, exr_encoder.h), "zips", "none"
+// (also ours), "piz", "rle", "dwaa", "b44" (through OIIO); zip_level, for zip and zips: 1, the
+// fast encoder (deflate_encoder.h), 2-9 libdeflate's levels
 // (docs/performance.md, "Writing": time and size of each on a rendered frame).
-void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression);
+void write_exr(const std::string& path, const FrameImage& image, const Metadata& metadata, const std::string& compression,
+               int zip_level = 1);
 
-// rgb8: width * height * 3 bytes. The SUB filter, libdeflate at `compression_level` (0-12; 1 by
-// default: docs/performance.md, "Writing"), the metadata as tEXt chunks (png_writer.cpp).
+// rgb8: width * height * 3 bytes. The SUB filter; at `compression_level` 1 (the default) the fast
+// encoder (deflate_encoder.h), otherwise libdeflate at that level (0-12; docs/performance.md,
+// "Writing"); the metadata as tEXt chunks (png_writer.cpp).
 std::string encode_png(int width, int height, const std::vector<std::uint8_t>& rgb8, const Metadata& metadata, int compression_level);
 void write_png(const std::string& path, int width, int height, const std::vector<std::uint8_t>& rgb8,
                const Metadata& metadata, int compression_level);

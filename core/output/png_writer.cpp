@@ -1,8 +1,9 @@
-// The PNG writer: 8-bit RGB, the SUB filter on every row, one zlib stream compressed by
-// libdeflate, and the metadata as tEXt chunks (the chunks OIIO's writer used to emit, less its
-// zero oFFs). libdeflate at level 1 compresses a 1280x720 frame about twice as fast as zlib
-// at level 1 (libpng through OIIO) and into a smaller file (docs/performance.md, "Writing").
-// The bytes are a function of the pixels, the metadata and the level alone.
+// The PNG writer: 8-bit RGB, the SUB filter on every row, one zlib stream, and the metadata as
+// tEXt chunks (the chunks OIIO's writer used to emit, less its zero oFFs). Level 1 (the default)
+// is the project's fast deflate encoder (deflate_encoder.h): about twice as fast as libdeflate's
+// level 1 on a rendered frame, for a file about as large; levels 0 and 2-9 are libdeflate's,
+// which at level 1 was itself twice as fast as zlib's (libpng through OIIO) (docs/performance.md,
+// "Writing"). The bytes are a function of the pixels, the metadata and the level alone.
 #include <libdeflate.h>
 
 #include <cstdint>
@@ -13,6 +14,7 @@
 
 #include "core/common/atomic_file.h"
 #include "core/common/error.h"
+#include "core/output/deflate_encoder.h"
 #include "core/output/image_writers.h"
 
 namespace skyrender {
@@ -73,11 +75,18 @@ std::string encode_png(int width, int height, const std::vector<std::uint8_t>& r
     for (std::size_t i = 3; i < stride; ++i) o[1 + i] = static_cast<std::uint8_t>(r[i] - r[i - 3]);
   }
   const int level = compression_level < 0 ? 0 : (compression_level > 12 ? 12 : compression_level);
-  std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(libdeflate_alloc_compressor(level));
-  if (!compressor) throw RunError("PNG: cannot allocate a compressor");
-  std::vector<std::uint8_t> idat(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
-  const std::size_t idat_size = libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), idat.data(), idat.size());
-  if (idat_size == 0) throw RunError("PNG: compression failed");
+  std::vector<std::uint8_t> idat;
+  std::size_t idat_size = 0;
+  if (level == 1) {
+    zlib_compress_fast(filtered.data(), filtered.size(), idat);
+    idat_size = idat.size();
+  } else {
+    std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(libdeflate_alloc_compressor(level));
+    if (!compressor) throw RunError("PNG: cannot allocate a compressor");
+    idat.resize(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
+    idat_size = libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), idat.data(), idat.size());
+    if (idat_size == 0) throw RunError("PNG: compression failed");
+  }
 
   std::string out("\x89PNG\r\n\x1a\n", 8);
   std::string ihdr;

@@ -49,7 +49,7 @@ void FrameWriter::run(const Job& job) {
   std::exception_ptr error;
   try {
     if (!job.png) {
-      write_exr(s.files.exr.string(), s.image, s.metadata, output_.exr_compression);
+      write_exr(s.files.exr.string(), s.image, s.metadata, output_.exr_compression, output_.exr_zip_level);
     } else {
       std::vector<std::uint8_t> rgb8;
       encoder_->encode(s.image, exposure_scale_, rgb8);

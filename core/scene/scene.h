@@ -21,8 +21,11 @@ struct OutputSettings {
   bool write_png = true;
   int width = 1280;
   int height = 720;
-  std::string exr_compression = "zip";  // lossless; deflate level 1: smaller and cheaper than piz on rendered frames (docs/performance.md)
-  int png_compression_level = 1;        // docs/spec/dependencies.md: level 1 + SUB filter 72 ms against 560 ms
+  std::string exr_compression = "zip";  // lossless; smaller and cheaper than piz on rendered frames (docs/performance.md)
+  // zip and zips: 1, the fast encoder (core/output/deflate_encoder.h); 2-9, libdeflate at that
+  // level (smaller files for more CPU: docs/performance.md, "Writing").
+  int exr_zip_level = 1;
+  int png_compression_level = 1;        // the same choice for the PNG; 0: stored
   AovSet aovs;  // EXR layers beside the beauty (none by default: the beauty alone, R,G,B)
 };
 

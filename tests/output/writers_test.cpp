@@ -11,6 +11,8 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 #include <OpenImageIO/half.h>
@@ -102,8 +104,9 @@ ExrAsRead read_exr(const fs::path& path) {
   return r;
 }
 
-// The frames' own EXR encoder (none, zip, zips: exr_encoder.h) against OIIO's writer with
-// OpenEXR's lossless piz, read back through OIIO: the same channels, the same values bit for
+// The frames' own EXR encoder (none, zip, zips: exr_encoder.h; the fast deflate encoder and
+// libdeflate's levels) against OIIO's writer with OpenEXR's lossless piz, read back through OIIO
+// (OpenEXR's zlib inflater): the same channels, the same values bit for
 // bit, the same attributes with the same types, for the beauty alone and with every AOV layer
 // (float32 Z), on a frame whose height is not a multiple of zip's 16-line blocks, with an
 // attribute name of 32 characters or more (the "long names" bit) and values across half's range.
@@ -139,10 +142,10 @@ TEST(ExrWriter, OwnEncoderReadsBackAsOpenExrsOwnWriter) {
     write_exr(oracle.string(), frame, meta, "piz");
     const ExrAsRead expected = read_exr(oracle);
     ASSERT_EQ(expected.channels.size(), aovs ? 14u : 3u);
-    for (const char* compression : {"zip", "zips", "none"}) {
-      SCOPED_TRACE(compression);
-      const fs::path path = dir.path / (std::string(compression) + ".exr");
-      write_exr(path.string(), frame, meta, compression);
+    for (const auto& [compression, zip_level] : std::vector<std::pair<std::string, int>>{{"zip", 1}, {"zips", 1}, {"none", 1}, {"zip", 6}, {"zips", 2}}) {
+      SCOPED_TRACE(compression + " at level " + std::to_string(zip_level));
+      const fs::path path = dir.path / (compression + std::to_string(zip_level) + ".exr");
+      write_exr(path.string(), frame, meta, compression, zip_level);
       const ExrAsRead got = read_exr(path);
       EXPECT_EQ(got.channels, expected.channels);
       EXPECT_EQ(got.z_channel, expected.z_channel);
