@@ -40,7 +40,7 @@ class FrameWriter {
   static constexpr int kDefaultDepth = 3, kDefaultWorkers = 2;
   // The workers for a render on `render_threads` threads: two, or half the threads where that is
   // more; and the frames in flight that keep them busy (two jobs a frame). Why: a frame's EXR and
-  // PNG take 40-50 ms of CPU at 1280x720 (docs/performance.md, "Writing") while its rendering
+  // PNG take ~30 ms of CPU at 1280x720 (docs/performance.md, "Writing") while its rendering
   // spreads over every thread: two workers keep up with two threads but would cap a 16-thread job
   // at ~35 frames/s. Up to 5 threads these are the defaults (2 workers, 3 frames).
   static int workers_for(int render_threads) { return render_threads / 2 > kDefaultWorkers ? render_threads / 2 : kDefaultWorkers; }
