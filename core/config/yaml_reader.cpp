@@ -82,7 +82,10 @@ YamlMap::YamlMap(const YAML::Node& node, std::string path, const std::string& fi
   }
 }
 
-bool YamlMap::has(const std::string& key) const { return node_ && node_.IsMap() && node_[key]; }
+bool YamlMap::has(const std::string& key) {
+  consumed_.insert(key);
+  return node_ && node_.IsMap() && node_[key];
+}
 
 YAML::Node YamlMap::node(const std::string& key) {
   consumed_.insert(key);

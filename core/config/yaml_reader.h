@@ -15,7 +15,9 @@ class YamlMap {
   // `node` must be a mapping (or null/absent, read as empty); `path` is its key path, e.g. "output".
   YamlMap(const YAML::Node& node, std::string path, const std::string& file);
 
-  bool has(const std::string& key) const;
+  // Whether the key is present; asking makes it a known key (for "did you mean" and the known
+  // keys of an unknown-key message), as the readers below do.
+  bool has(const std::string& key);
   YAML::Node node(const std::string& key);  // marks the key consumed
   YamlMap map(const std::string& key);      // a nested mapping (absent: empty)
 

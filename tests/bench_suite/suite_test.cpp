@@ -69,7 +69,7 @@ TEST(BenchSuite, ExplicitValues) {
 TEST(BenchSuite, ErrorsNameFileLineColumnAndKey) {
   EXPECT_EQ(error_of(std::string(kMinimal) + "    pich_deg: 3\n"),
             "suite.yaml:7:5: scenes[0].pich_deg: unknown key (did you mean 'pitch_deg'?); known keys: aerosol_optical_depth_550, "
-            "altitude_m, look, name, pitch_deg, sun_azimuth_deg, sun_zenith_deg, turbidity, x_m, y_m");
+            "altitude_m, heading_deg, look, name, pitch_deg, sun_azimuth_deg, sun_zenith_deg, turbidity, x_m, y_m");
   std::string models;  // the registry's, in its order
   for (const std::string& m : available_model_names()) models += (models.empty() ? "" : ", ") + m;
   EXPECT_EQ(error_of(std::string("models: [none, hofman-preetham]\n") + kMinimal),

@@ -99,6 +99,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         BadCase{"UnknownTopKey", kFlight + "outptu:\n  width: 10\n", "scene.yaml:4:1: outptu: unknown key (did you mean 'output'?)"},
         BadCase{"UnknownNestedKey", kFlight + "output:\n  widht: 10\n", "scene.yaml:5:3: output.widht: unknown key (did you mean 'width'?)"},
+        // A key the loader only asks about (output.formats) is known too.
+        BadCase{"MisspelledFormats", kFlight + "output:\n  format: [exr]\n", "scene.yaml:5:3: output.format: unknown key (did you mean 'formats'?)"},
         BadCase{"NegativeWidth", kFlight + "output:\n  width: -5\n", "scene.yaml:5:10: output.width: expected a number in [1, 16384], found -5"},
         BadCase{"ZeroHeight", kFlight + "output:\n  height: 0\n", "output.height: expected a number in [1, 16384]"},
         BadCase{"HugeFrame", kFlight + "output:\n  width: 100000\n  height: 100000\n", "output.width: expected a number in [1, 16384], found 100000"},
