@@ -77,6 +77,10 @@ EmbreeScene::EmbreeScene(const Heightfield& terrain, TerrainGeometryKind kind) {
   rtcSetDeviceErrorFunction(device_.get(), on_error, &errors_);
   rtcSetDeviceMemoryMonitorFunction(device_.get(), on_memory, &memory_);
   scene_.reset(rtcNewScene(device_.get()));
+  // Robust traversal and intersection: without it rays through the grid's vertices and edges
+  // fell between the triangles (pixels of the ground sphere inside the terrain; ~10 % of the ray
+  // cast's time, docs/raytrace.md, "TerrainTracer").
+  rtcSetSceneFlags(scene_.get(), RTC_SCENE_FLAG_ROBUST);
   throw_on_device_error("creating the scene");
 
   if (kind == TerrainGeometryKind::kTriangles) add_triangle_mesh(terrain);

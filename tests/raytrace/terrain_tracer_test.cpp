@@ -181,6 +181,25 @@ TEST_P(TerrainTracerKinds, RaysStraightDownHitAtTheGridHeight) {
   EXPECT_LT(worst_bilinear_excess, kDistanceTolerance_m + 1e-3);
 }
 
+// Rays straight down through the grid's own vertices and the midpoints of its edges and
+// diagonals, where neighbouring triangles meet: every one hits (no crack between triangles).
+TEST_P(TerrainTracerKinds, RaysThroughVerticesAndEdgesHit) {
+  const Heightfield& hf = terrain();
+  const auto tracer = TerrainTracer::create(hf, GetParam());
+  std::vector<Ray> rays;
+  const double x0 = -0.5 * (hf.width - 1) * hf.spacing_m, y0 = -0.5 * (hf.height - 1) * hf.spacing_m;
+  for (int j = 1; j + 1 < hf.height; j += 3)
+    for (int i = 1; i + 1 < hf.width; i += 3)
+      for (const auto& [fx, fy] : {std::pair{0.0, 0.0}, {0.5, 0.0}, {0.0, 0.5}, {0.5, 0.5}}) {
+        const glm::dvec3 org = hf.world_position(x0 + (i + fx) * hf.spacing_m, y0 + (j + fy) * hf.spacing_m, 5000.0);
+        rays.push_back({org, -earth::up(org)});
+      }
+  const std::vector<float> t = trace(*tracer, rays);
+  int missed = 0;
+  for (float d : t) missed += !std::isfinite(d);
+  EXPECT_EQ(missed, 0) << "of " << rays.size() << " rays";
+}
+
 TEST_P(TerrainTracerKinds, RaysFrom30kmHitAtTheBruteForceDistance) {
   const Heightfield& hf = terrain();
   const auto tracer = TerrainTracer::create(hf, GetParam());
