@@ -9,7 +9,7 @@ output:
   width: 1280                 # pixels, 1..16384 (and at most 8192*8192 pixels in all)
   height: 720
   exr_compression: zip        # none, piz, zip, zips, rle, dwaa, b44 (zip: lossless, deflate on 16-line blocks, the least CPU for a compressed lossless file on rendered frames; dwaa, b44 lossy)
-  exr_zip_level: 1            # 1..9, for zip and zips: 1 the project's fast deflate encoder; 2..9 libdeflate's levels (on the demo's frames level 2 is ~2.3x the CPU for files 20-60 % smaller)
+  exr_zip_level: 1            # 1..9, for zip and zips: 1 the project's fast deflate encoder; 2..9 libdeflate's levels (on the demo's EXRs level 2 takes ~2.5x the CPU of level 1 for files ~20 % smaller)
   png_compression_level: 1    # 0..9: 1 the fast encoder; 0 stored; 2..9 libdeflate's levels (smaller files for more CPU)
   aovs: []                    # EXR layers beside the beauty R,G,B (overridden by `render --aovs`; docs/pipeline.md):
                               #   depth (Z: float32, m along the view ray to the hit, +inf for sky), transmittance

@@ -7,7 +7,7 @@
 // from the input, three to a 64-bit write.
 // Why not libdeflate's level 1: its hash search costs 25-28 ms of CPU on an EXR frame of the demo
 // and 10-12 ms on its PNG, most of a frame's writing, which on two cores the renderer pays for.
-// This encoder takes less than half that; the PNGs come out about as large, the EXRs 20-60 %
+// This encoder takes less than half that; the PNGs come out about as large, the EXRs 17-42 %
 // larger (docs/performance.md, "Writing", has the times and sizes; libdeflate's levels stay
 // available: the scenes' png_compression_level and exr_zip_level). Any inflater reads the
 // stream (the tests inflate with libdeflate); the bytes are a function of the input alone.
