@@ -147,6 +147,7 @@ class BitWriter {
     acc_ = 0, count_ = 0;
   }
   void bytes(const std::uint8_t* p, std::size_t n) {
+    if (n == 0) return;  // p may be null then (an empty input's data()), which memcpy must not get
     std::memcpy(out_.data() + at_, p, n);
     at_ += n;
   }
