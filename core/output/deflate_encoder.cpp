@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cstring>
+#include <string>
+
+#include "core/common/error.h"
 
 namespace skyrender {
 namespace {
@@ -415,6 +418,29 @@ void zlib_compress_fast(const std::uint8_t* in, std::size_t n, std::vector<std::
   bits.finish();
   const std::uint32_t adler = libdeflate_adler32(1, in, n);
   for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(adler >> shift));
+}
+
+ZlibCompressor::ZlibCompressor(int level) {
+  if (level == 1) return;
+  const int clamped = std::clamp(level, 0, 12);
+  libdeflate_ = libdeflate_alloc_compressor(clamped);
+  if (!libdeflate_) throw RunError("deflate: cannot allocate libdeflate's compressor at level " + std::to_string(clamped));
+}
+
+ZlibCompressor::~ZlibCompressor() {
+  if (libdeflate_) libdeflate_free_compressor(libdeflate_);
+}
+
+bool ZlibCompressor::compress(const std::uint8_t* in, std::size_t n, std::vector<std::uint8_t>& out) {
+  if (!libdeflate_) {
+    zlib_compress_fast(in, n, out);
+    return true;
+  }
+  const std::size_t at = out.size();
+  out.resize(at + libdeflate_zlib_compress_bound(libdeflate_, n));
+  const std::size_t written = libdeflate_zlib_compress(libdeflate_, in, n, out.data() + at, out.size() - at);
+  out.resize(at + written);
+  return written > 0;
 }
 
 }  // namespace skyrender

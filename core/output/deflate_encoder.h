@@ -15,9 +15,28 @@
 #include <cstdint>
 #include <vector>
 
+struct libdeflate_compressor;  // libdeflate.h
+
 namespace skyrender {
 
 // Appends the zlib stream of in[0..n) to `out`.
 void zlib_compress_fast(const std::uint8_t* in, std::size_t n, std::vector<std::uint8_t>& out);
+
+// The writers' zlib streams at a compression level (the scenes' png_compression_level and
+// exr_zip_level): 1, zlib_compress_fast; any other, libdeflate at that level (clamped to 0-12;
+// 0 stores), whose state is allocated once and reused by every call. One per thread.
+class ZlibCompressor {
+ public:
+  explicit ZlibCompressor(int level);  // throws RunError when libdeflate cannot allocate
+  ~ZlibCompressor();
+  ZlibCompressor(const ZlibCompressor&) = delete;
+  ZlibCompressor& operator=(const ZlibCompressor&) = delete;
+  // Appends the zlib stream of in[0..n) to `out`; false (and `out` as it was) if libdeflate
+  // could not.
+  bool compress(const std::uint8_t* in, std::size_t n, std::vector<std::uint8_t>& out);
+
+ private:
+  libdeflate_compressor* libdeflate_ = nullptr;  // null: the fast encoder
+};
 
 }  // namespace skyrender

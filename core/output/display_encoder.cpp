@@ -132,8 +132,8 @@ struct DisplayEncoder::Impl {
     // Four floats a node (the fourth 0): one aligned 16-byte load a corner for the lanes.
     table.assign(raw.size() / 3 * 4, 0.0f);
     for (std::size_t i = 0; i < raw.size(); ++i) table[i / 3 * 4 + i % 3] = shape(o, raw[i]);
-    codes.assign(65536 + 3, 0);  // 3 bytes of padding: the lanes read 32 bits at a byte
-    for (std::size_t i = 0; i < 65536; ++i) codes[i] = to_code(unshape(o, static_cast<float>(i) / kCodeSteps));
+    codes.resize(65536);
+    for (std::size_t i = 0; i < codes.size(); ++i) codes[i] = to_code(unshape(o, static_cast<float>(i) / kCodeSteps));
   }
 
   void build_table() {
@@ -187,7 +187,7 @@ struct DisplayEncoder::Impl {
     }
     fill_table(best_shape, raw);
     exact_fraction = static_cast<double>(best) / flags.size();
-    exact_cell.resize(flags.size() + 3, 0);  // padding, as the codes'
+    exact_cell.resize(flags.size() + 3, 0);  // 3 bytes of padding: the lanes gather 32 bits at a byte
     view.table = table.data();
     view.exact_cell = exact_cell.data();
     view.codes = codes.data();

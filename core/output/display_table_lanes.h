@@ -16,7 +16,7 @@ namespace skyrender {
 struct DisplayTableView {
   const float* table = nullptr;             // [N][N][N][4]: shaped outputs at the nodes (R, G, B, 0)
   const std::uint8_t* exact_cell = nullptr; // [(N-1)^3], then 3 bytes of padding: 1 = the exact path
-  const std::uint8_t* codes = nullptr;      // [65536], then 3 bytes of padding: shaped value -> code
+  const std::uint8_t* codes = nullptr;      // [65536]: shaped value (65535 steps) -> code
   std::uint32_t shaper_b0 = 0;              // the shaper's u(x) = (bits(x + offset) - b0) * to_u
   float shaper_offset = 0.0f, shaper_to_u = 0.0f;
   int size = 0;                             // N

@@ -1,11 +1,9 @@
 #include "core/output/exr_encoder.h"
 
-#include <libdeflate.h>
-
 #include <algorithm>
 #include <cstring>
 #include <map>
-#include <memory>
+#include <optional>
 
 #include "core/common/error.h"
 #include "core/output/deflate_encoder.h"
@@ -65,10 +63,6 @@ std::uint8_t* copy_channel(const std::uint8_t* in, std::size_t pixel_bytes, int 
   return out;
 }
 
-struct CompressorDeleter {
-  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
-
 }  // namespace
 
 void zip_preprocess(const std::uint8_t* raw, std::size_t n, std::uint8_t* split, std::uint8_t* out) {
@@ -90,10 +84,6 @@ void zip_preprocess(const std::uint8_t* raw, std::size_t n, std::uint8_t* split,
   std::uint8_t* __restrict o = out;
   for (std::size_t i = 1; i < n; ++i) o[i] = static_cast<std::uint8_t>(t[i] - t[i - 1] + 128);
 }
-
-namespace {
-
-}  // namespace
 
 ExrAttribute exr_string(const std::string& name, const std::string& text) { return {name, "string", text}; }
 ExrAttribute exr_int(const std::string& name, int v) {
@@ -163,11 +153,8 @@ std::string encode_exr(int width, int height, const std::vector<ExrChannel>& cha
   const std::size_t raw_total = pixels.size() + 8 * static_cast<std::size_t>(blocks);
   out.reserve(out.size() + (compression == ExrCompression::kNone ? raw_total : raw_total / 4));
   const bool compress = compression != ExrCompression::kNone;
-  std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor;
-  if (compress && zip_level != 1) {
-    compressor.reset(libdeflate_alloc_compressor(std::clamp(zip_level, 0, 12)));
-    if (!compressor) throw RunError("EXR: cannot allocate a compressor");
-  }
+  std::optional<ZlibCompressor> compressor;
+  if (compress) compressor.emplace(zip_level);
   const std::size_t line_bytes = pixel_bytes * width;
   std::vector<std::uint8_t> raw(line_bytes * lines), split(raw.size()), predicted(raw.size()), packed;
   for (int b = 0; b < blocks; ++b) {
@@ -188,15 +175,9 @@ std::string encode_exr(int width, int height, const std::vector<ExrChannel>& cha
     if (compress) {
       zip_preprocess(raw.data(), raw_size, split.data(), predicted.data());
       packed.clear();
-      if (compressor) {
-        packed.resize(libdeflate_zlib_compress_bound(compressor.get(), raw_size));
-        packed.resize(libdeflate_zlib_compress(compressor.get(), predicted.data(), raw_size, packed.data(), packed.size()));
-        if (packed.empty()) packed.resize(raw_size);  // failed: stored raw below
-      } else {
-        zlib_compress_fast(predicted.data(), raw_size, packed);
-      }
-      // A block that does not shrink is stored raw (the reader tells them apart by the size).
-      if (packed.size() < raw_size) data = packed.data(), data_size = packed.size();
+      // A block that does not shrink (or could not be compressed) is stored raw (the reader tells
+      // them apart by the size).
+      if (compressor->compress(predicted.data(), raw_size, packed) && packed.size() < raw_size) data = packed.data(), data_size = packed.size();
     }
     const std::uint64_t at = out.size();
     std::memcpy(out.data() + table_at + 8 * static_cast<std::size_t>(b), &at, 8);

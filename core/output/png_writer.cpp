@@ -8,7 +8,6 @@
 
 #include <cstdint>
 #include <cstring>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -56,9 +55,6 @@ void put_text(std::string& out, const std::string& key, std::string text) {
   put_chunk(out, "tEXt", k + std::string(1, '\0') + text);
 }
 
-struct CompressorDeleter {
-  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-};
 
 }  // namespace
 
@@ -74,19 +70,8 @@ std::string encode_png(int width, int height, const std::vector<std::uint8_t>& r
     o[1] = r[0], o[2] = r[1], o[3] = r[2];
     for (std::size_t i = 3; i < stride; ++i) o[1 + i] = static_cast<std::uint8_t>(r[i] - r[i - 3]);
   }
-  const int level = compression_level < 0 ? 0 : (compression_level > 12 ? 12 : compression_level);
   std::vector<std::uint8_t> idat;
-  std::size_t idat_size = 0;
-  if (level == 1) {
-    zlib_compress_fast(filtered.data(), filtered.size(), idat);
-    idat_size = idat.size();
-  } else {
-    std::unique_ptr<libdeflate_compressor, CompressorDeleter> compressor(libdeflate_alloc_compressor(level));
-    if (!compressor) throw RunError("PNG: cannot allocate a compressor");
-    idat.resize(libdeflate_zlib_compress_bound(compressor.get(), filtered.size()));
-    idat_size = libdeflate_zlib_compress(compressor.get(), filtered.data(), filtered.size(), idat.data(), idat.size());
-    if (idat_size == 0) throw RunError("PNG: compression failed");
-  }
+  if (!ZlibCompressor(compression_level).compress(filtered.data(), filtered.size(), idat)) throw RunError("PNG: compression failed");
 
   std::string out("\x89PNG\r\n\x1a\n", 8);
   std::string ihdr;
@@ -104,7 +89,7 @@ std::string encode_png(int width, int height, const std::vector<std::uint8_t>& r
   put_chunk(out, "cHRM", chrm);
   put_text(out, "oiio:ColorSpace", "sRGB");
   for (const MetadataValue& m : metadata) put_text(out, m.name, metadata_text(m));
-  put_chunk(out, "IDAT", idat.data(), idat_size);
+  put_chunk(out, "IDAT", idat.data(), idat.size());
   put_chunk(out, "IEND", nullptr, 0);
   return out;
 }

@@ -17,8 +17,9 @@ constexpr double kInvPi = 1.0 / kPi;
 // The mu_s axis of the table (see the header): t = sign(mu) sqrt(|mu|), uniform in t.
 double mu_to_t(double mu) { return mu >= 0.0 ? std::sqrt(mu) : -std::sqrt(-mu); }
 double t_to_mu(double t) { return t >= 0.0 ? t * t : -t * t; }
-const double kMinT = mu_to_t(SunSkyTable::kMinMuS);
 }  // namespace
+
+const double SunSkyTable::kMinT = mu_to_t(SunSkyTable::kMinMuS);
 
 SunSkyTable::SunSkyTable(const RadialSunFunction& sun, const RadialSunFunction& sky, double max_altitude_m)
     : max_altitude_m_(max_altitude_m), values_(static_cast<std::size_t>(kAltitudes) * kMuS) {

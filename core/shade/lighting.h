@@ -47,6 +47,7 @@ class SunSkyTable {
   static constexpr int kAltitudes = 192;  // 70 m apart at 750 m: the sun at the horizon dims fast with depth
   static constexpr int kMuS = 512;
   static constexpr double kMinMuS = -0.3;
+  static const double kMinT;  // t at kMinMuS, the axis's first node: -sqrt(-kMinMuS)
 
  private:
   double max_altitude_m_ = 0.0;

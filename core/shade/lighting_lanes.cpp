@@ -1,22 +1,17 @@
 // Lighting's per-pixel formula on FloatV lanes (lighting.h), compiled with the models' kernel
 // options (AVX2 where the build has it: the top CMakeLists.txt, SKYRENDER_KERNEL_OPTIONS).
-#include <algorithm>
-#include <cmath>
-
 #include "core/common/float_lanes.h"
 #include "core/common/math_constants.h"
 #include "core/shade/lighting.h"
 
 namespace skyrender {
-namespace {
-const float kMinTf = static_cast<float>(-std::sqrt(-SunSkyTable::kMinMuS));  // the mu_s axis at kMinMuS (< 0)
-}
 
 void SunSkyTable::lookup_lanes(const float* altitude_m, const float* mu_s, int n, float* sun_r, float* sun_g, float* sun_b,
                                float* sky_r, float* sky_g, float* sky_b) const {
   const FloatV inv_max(1.0f / static_cast<float>(max_altitude_m_)), zero(0.0f), one(1.0f);
   const FloatV alt_nodes(static_cast<float>(kAltitudes - 1)), mu_nodes(static_cast<float>(kMuS - 1));
-  const FloatV min_t(kMinTf), inv_t_span(1.0f / (1.0f - kMinTf));
+  const float min_t_f = static_cast<float>(kMinT);
+  const FloatV min_t(min_t_f), inv_t_span(1.0f / (1.0f - min_t_f));
   const FloatV last_i(static_cast<float>(kAltitudes - 2)), last_j(static_cast<float>(kMuS - 2));
   alignas(32) float fi[FloatV::kLanes], fj[FloatV::kLanes], wa[FloatV::kLanes], wm[FloatV::kLanes];
   for (int l = 0; l < n; l += FloatV::kLanes) {
