@@ -14,7 +14,9 @@
 //                               counter setup_ms: the model's per-frame set-up, the frame's time
 //                               less that of the same frame rendered again right after (conditions
 //                               unchanged); radiances, distance_sets (reference: the view table's
-//                               node parts computed a frame, view_table.h)
+//                               node parts computed a frame, view_table.h); volume_blocks
+//                               (precomputed: the in-scatter volume's blocks computed a frame,
+//                               frame_tables.h)
 //   BM_WriteExr/compression     the EXR writer on the demo's first frame (thesis), one thread
 //   BM_DisplayEncode/table|exact the display encode (core/output/display_encoder.h), one thread
 //   BM_WritePng/level           the PNG writer of its display values (libdeflate)
@@ -39,6 +41,7 @@
 #include "core/render/frame_renderer.h"
 #include "core/scene/flight_path.h"
 #include "core/shade/reference_lighting.h"
+#include "core/sky/precomputed/precomputed_model.h"
 #include "core/sky/reference/reference_model.h"
 #include "raytrace/embree_scene.h"
 
@@ -179,7 +182,8 @@ void frames(benchmark::State& state, const std::string& model_name, bool in_moti
   // Warm-up: tables built or loaded, and (still) the model's per-frame set-up.
   renderer.render(in_motion ? f.flight_setups.back() : f.setup, *model, image);
   const auto* reference = dynamic_cast<const sr::ReferenceModel*>(model.get());
-  double raycast_ms = 0, shade_ms = 0, setup_ms = 0, radiances = 0, distance_sets = 0;
+  const auto* precomputed = dynamic_cast<const sr::PrecomputedModel*>(model.get());
+  double raycast_ms = 0, shade_ms = 0, setup_ms = 0, radiances = 0, distance_sets = 0, volume_blocks = 0;
   std::size_t k = 0;
   for (auto _ : state) {
     const sr::FrameSetup& setup = in_motion ? f.flight_setups[k++ % f.flight_setups.size()] : f.setup;
@@ -194,6 +198,7 @@ void frames(benchmark::State& state, const std::string& model_name, bool in_moti
         radiances += double(reference->view_table().radiances_computed());
         distance_sets += double(reference->view_table().distance_sets_computed());
       }
+      if (precomputed) volume_blocks += double(precomputed->inscatter_blocks_ready());
     }
     state.SetIterationTime((t.raycast_ms + t.shade_ms) / 1000.0);
   }
@@ -206,6 +211,7 @@ void frames(benchmark::State& state, const std::string& model_name, bool in_moti
     state.counters["radiances"] = radiances / n;
     state.counters["distance_sets"] = distance_sets / n;
   }
+  if (precomputed) state.counters["volume_blocks"] = volume_blocks / n;
 }
 void BM_Frame(benchmark::State& state, const std::string& model_name) { frames(state, model_name, false); }
 void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) { frames(state, model_name, true); }

@@ -18,10 +18,13 @@
 // Every node is independent of the others (parallel, the same bits whatever the thread count).
 #include <vector>
 
+#include "core/common/once_each.h"
+
 namespace skyrender {
 
 struct FrameTableSizes {
   int rows_per_half = 64, distances = 32;
+  int azimuths = 16;  // of the in-scatter volume, uniform in [0, pi]
   bool operator==(const FrameTableSizes&) const = default;
 };
 
@@ -35,6 +38,14 @@ struct FrameTables {
   FrameTableSizes sizes;
   std::vector<float> depth;
   std::vector<float> row_length_m;
+  std::vector<float> row_length_inv;  // 1 / row_length_m, 0 for a row of length 0
+  std::vector<double> row_cosine;  // mu of each row (both tables)
+  // In-scatter volume: [row][azimuth][distance], the transmittance table's rows and distances,
+  // 8 floats: the rest and M parts of S(x, y) (Rgb each), 2 of padding. A (row, azimuth) block of
+  // distances is computed the first time a pixel reads it (inscatter_ready, one flag a block):
+  // a frame pays for the directions it looks in.
+  std::vector<float> inscatter;
+  OnceEach inscatter_ready, inscatter_cells_ready;  // a flag a block; a flag a cell of 2 x 2 blocks
   double horizon_cosine = 0.0;  // mu_h of the frame's observer
 };
 

@@ -52,7 +52,7 @@ struct ViewRay {
 };
 
 template <FloatVector V>
-ViewRay<V> view_ray(const PixelFrame& f, const ViewBatch& views, int i) {
+[[gnu::always_inline]] inline ViewRay<V> view_ray(const PixelFrame& f, const ViewBatch& views, int i) {
   const V x = V::load(views.x + i), y = V::load(views.y + i), z = V::load(views.z + i);
   const V len = sqrt(x * x + y * y + z * z);
   const V some = len > V(0.0f);
@@ -165,40 +165,67 @@ void read_air(const PixelFrame& f, std::size_t node, const float (&w)[8][V::kLan
 #endif
 }
 
-}  // namespace
-
-// L = max(rest + P_M(nu) M + [ground below the horizon], 0), bilinear in the slice's (u_mu, u_phi).
+// The cells of a group of segments in the frame's (row, distance) tables, the transmittance
+// table's and the in-scatter volume's (frame_tables.h), per lane: the row of the ray's half
+// (quadratic in mu away from the horizon) and its weight, and in each of the two rows the distance
+// node below d and its weight, linear in d between the nodes d_j = D (j / (n - 1))^2 (the optical
+// depth is nearly linear in d there; linear in x = sqrt(d / D) it was 2.2 times too large at
+// d = d_1 / 5). In units of the node index, q = (n - 1)^2 min(d / D, 1): the node j below
+// sqrt(q), and the weight (q - j^2) / ((j + 1)^2 - j^2) = (q - j^2) / (2 j + 1). Per row the
+// table holds 1 / D (0 where D = 0: every node at d = 0), so a row costs one division.
 template <FloatVector V>
-void precomputed_sky_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch& radiance) {
-  constexpr int L = V::kLanes;
-  for (int i = 0; i < views.padded_count(); i += L) {
-    const ViewRay<V> v = view_ray<V>(f, views, i);
-    SliceCells<V> cells;
-    slice_cells(f, v, cells);
-    alignas(32) float parts[9][L];
-    for (int l = 0; l < L; ++l) {
-      float p[9];
-      read_slice(f, cells, l, true, p);
-      for (int k = 0; k < 9; ++k) parts[k][l] = p[k];
-    }
-    const V phase = mie_phase(f, v.nu);
-    float* out[3] = {radiance.r + i, radiance.g + i, radiance.b + i};
-    for (int k = 0; k < 3; ++k) {
-      const V ground = select(v.meets, V::load(parts[k + 6]), V(0.0f));
-      max(V(0.0f), V::load(parts[k]) + phase * V::load(parts[k + 3]) + ground).store(out[k]);
-    }
+struct SegmentCells {
+  alignas(32) float row[V::kLanes], row_w[V::kLanes], j[2][V::kLanes], wj[2][V::kLanes];
+};
+
+template <FloatVector V>
+[[gnu::always_inline]] inline void segment_cells(const PixelFrame& f, const ViewRay<V>& v, V d, SegmentCells<V>& c) {
+  const V zero(0.0f), one(1.0f);
+  const int rows_half = f.rows_per_half, nd = f.distances;
+  const V mu_h(f.mu_h);
+  const V row_y = select(v.meets, (mu_h - v.mu) * V(f.ground_rows_inv), (v.mu - mu_h) * V(f.sky_rows_inv));
+  V row, row_w;
+  axis_cell_lanes(sqrt(max(min(row_y, one), zero)), rows_half, row, row_w);
+  row = row + select(v.meets, zero, V(static_cast<float>(rows_half)));
+  row.store(c.row), row_w.store(c.row_w);
+  const V n1(static_cast<float>(nd - 1));
+  for (int dm = 0; dm < 2; ++dm) {
+    alignas(32) float inv_lengths[V::kLanes];
+    for (int l = 0; l < V::kLanes; ++l) inv_lengths[l] = f.row_length_inv[static_cast<int>(c.row[l]) + dm];
+    const V x2 = min(d * V::load(inv_lengths), one);
+    V j, w_sqrt;
+    axis_cell_lanes(sqrt(x2), nd, j, w_sqrt);
+    const V wj = max(min((x2 * n1 * n1 - j * j) / (j + j + one), one), zero);
+    j.store(c.j[dm]), wj.store(c.wj[dm]);
   }
 }
 
-// The segment x -> y = x + d v, d = min(length, d_end):
-//   T = exp(-tau), tau from the transmittance table, bilinear in (row of the ray's half, distance);
-//   S(x) from the sky slice (rest and M, no ground), S(y) from the 4D table at y, read in x's half;
-//   S(x, y) = max(S(x) - T S(y) with P_M at the pixel's nu, 0). T = 1, S = 0 where d <= 0.
+// Optical depth at lane `l`: the two rows' nodes, four floats at a time (the fourth, the next
+// node's, is not used; the table has padding after its last node).
 template <FloatVector V>
-void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) {
+[[gnu::always_inline]] inline void read_depth(const PixelFrame& f, const SegmentCells<V>& c, int l, float tau[3]) {
+  Float4 acc(0.0f);
+  const int row0 = static_cast<int>(c.row[l]);
+  for (int dm = 0; dm < 2; ++dm) {
+    const float w = dm ? c.row_w[l] : 1.0f - c.row_w[l];
+    const float* t = f.depth + 3 * (static_cast<std::size_t>(row0 + dm) * f.distances + static_cast<int>(c.j[dm][l]));
+    acc = acc + Float4(w) * (Float4::load(t) * Float4(1.0f - c.wj[dm][l]) + Float4::load(t + 3) * Float4(c.wj[dm][l]));
+  }
+  alignas(16) float a4[4];
+  acc.store(a4);
+  for (int k = 0; k < 3; ++k) tau[k] = a4[k];
+}
+
+// The in-scatter volume's nodes (frame_tables.h): the two parts of the segment x -> y = x + d v,
+// d = min(length, d_end), from the 4D table,
+//   P(x, y) = P(x) - T(x, y) P(y)   for P = rest and P = M (Bruneton's difference, part by part),
+// T = exp(-tau), tau from the transmittance table, bilinear in (row of the ray's half, distance);
+// P(x) from the sky slice (no ground), P(y) from the 4D table at y, read in x's half. 0 where
+// d <= 0. Eight floats a view in `parts`: rest Rgb, M Rgb, two of padding (0).
+template <FloatVector V>
+void segment_parts_lanes(const PixelFrame& f, const ViewBatch& views, float* parts) {
   constexpr int L = V::kLanes;
   const V zero(0.0f), one(1.0f);
-  const int rows_half = f.rows_per_half, nd = f.distances;
   const TableAxes& a = f.axes;
   for (int i = 0; i < views.padded_count(); i += L) {
     const ViewRay<V> v = view_ray<V>(f, views, i);
@@ -208,13 +235,8 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
     const V d = select(valid, d_clip, zero);
     SliceCells<V> cells;
     slice_cells(f, v, cells);
-
-    // The transmittance table's row (quadratic in mu away from the horizon, frame_tables.h).
-    const V mu_h(f.mu_h);
-    const V row_y = select(v.meets, (mu_h - v.mu) / max(V(1e-12f), one + mu_h), (v.mu - mu_h) / max(V(1e-12f), one - mu_h));
-    V row, row_w;
-    axis_cell_lanes(sqrt(max(min(row_y, one), zero)), rows_half, row, row_w);
-    row = row + select(v.meets, zero, V(static_cast<float>(rows_half)));
+    SegmentCells<V> seg;
+    segment_cells(f, v, d, seg);
 
     // y: its radius, sun cosine, azimuth and view coordinate in x's half (pixel_lanes.h).
     const V r(f.r_m), Rg(f.ground_m), Rt(f.top_m), H(f.horizon_top_m);
@@ -241,45 +263,15 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
     axis_cell_lanes(azimuth_unit(mu_y, v.nu, mu_s_y, sin_s_y), a.phi, iphi, wphi);
     axis_cell_lanes(u_mu_y, a.mu / 2, imu, wmu);
     imu = imu + select(v.meets, zero, V(static_cast<float>(a.mu / 2)));
-    alignas(32) float c_ir[L], c_is[L], c_iphi[L], c_imu[L], c_wmu[L], c_row[L], c_row_w[L], c_d[L], c_w[8][L];
+    alignas(32) float c_ir[L], c_is[L], c_iphi[L], c_imu[L], c_wmu[L], c_w[8][L];
     ir.store(c_ir), is.store(c_is), iphi.store(c_iphi), imu.store(c_imu), wmu.store(c_wmu);
-    row.store(c_row), row_w.store(c_row_w), d.store(c_d);
     corner_weights(wr, ws, wphi, c_w);
-
-    // The transmittance table's distance axis in the two rows: per row its length D (m), the node
-    // below d and the weight, linear in d between the nodes d_j = D (j / (n - 1))^2 (the optical
-    // depth is nearly linear in d there; linear in x = sqrt(d / D) it was 2.2 times too large at
-    // d = d_1 / 5).
-    alignas(32) float c_j[2][L], c_wj[2][L];
-    for (int dm = 0; dm < 2; ++dm) {
-      alignas(32) float lengths[L];
-      for (int l = 0; l < L; ++l) lengths[l] = f.row_length_m[static_cast<int>(c_row[l]) + dm];
-      const V D = V::load(lengths), dc = min(d, D), positive = D > zero;
-      const V x = select(positive, sqrt(dc / select(positive, D, one)), zero);
-      V j, wj;
-      axis_cell_lanes(x, nd, j, wj);
-      const V n1(static_cast<float>(nd - 1));
-      const V xj = j / n1, xj1 = (j + one) / n1;
-      const V dj = D * xj * xj, dj1 = D * xj1 * xj1;
-      const V rising = dj1 > dj;
-      wj = select(rising, max(min((dc - dj) / select(rising, dj1 - dj, one), one), zero), zero);
-      j.store(c_j[dm]), wj.store(c_wj[dm]);
-    }
 
     alignas(32) float depth[3][L], sx[6][L], sy[6][L];
     for (int l = 0; l < L; ++l) {
-      // Optical depth: the two rows' nodes, four floats at a time (the fourth, the next node's, is
-      // not used; the table has padding after its last node).
-      Float4 tau(0.0f);
-      const int row0 = static_cast<int>(c_row[l]);
-      for (int dm = 0; dm < 2; ++dm) {
-        const float w = dm ? c_row_w[l] : 1.0f - c_row_w[l];
-        const float* t = f.depth + 3 * (static_cast<std::size_t>(row0 + dm) * nd + static_cast<int>(c_j[dm][l]));
-        tau = tau + Float4(w) * (Float4::load(t) * Float4(1.0f - c_wj[dm][l]) + Float4::load(t + 3) * Float4(c_wj[dm][l]));
-      }
-      alignas(16) float tau4[4];
-      tau.store(tau4);
-      for (int k = 0; k < 3; ++k) depth[k][l] = tau4[k];
+      float tau[3];
+      read_depth(f, seg, l, tau);
+      for (int k = 0; k < 3; ++k) depth[k][l] = tau[k];
       // S(x): rest and M of the slice.
       float p[9];
       read_slice(f, cells, l, false, p);
@@ -293,12 +285,110 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
       for (int k = 0; k < 6; ++k) sy[k][l] = acc[k];
     }
 
+    alignas(32) float p[6][L];
+    for (int k = 0; k < 6; ++k) {
+      const V t = min(fast_exp(-V::load(depth[k % 3])), one);
+      select(valid, V::load(sx[k]) - t * V::load(sy[k]), zero).store(p[k]);
+    }
+    for (int l = 0; l < L && i + l < views.padded_count(); ++l) {
+      float* out = parts + 8 * static_cast<std::size_t>(i + l);
+      for (int k = 0; k < 6; ++k) out[k] = p[k][l];
+      out[6] = out[7] = 0.0f;
+    }
+  }
+}
+
+}  // namespace
+
+// L = max(rest + P_M(nu) M + [ground below the horizon], 0), bilinear in the slice's (u_mu, u_phi).
+template <FloatVector V>
+void precomputed_sky_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch& radiance) {
+  constexpr int L = V::kLanes;
+  for (int i = 0; i < views.padded_count(); i += L) {
+    const ViewRay<V> v = view_ray<V>(f, views, i);
+    SliceCells<V> cells;
+    slice_cells(f, v, cells);
+    alignas(32) float parts[9][L];
+    for (int l = 0; l < L; ++l) {
+      float p[9];
+      read_slice(f, cells, l, true, p);
+      for (int k = 0; k < 9; ++k) parts[k][l] = p[k];
+    }
+    const V phase = mie_phase(f, v.nu);
+    float* out[3] = {radiance.r + i, radiance.g + i, radiance.b + i};
+    for (int k = 0; k < 3; ++k) {
+      const V ground = select(v.meets, V::load(parts[k + 6]), V(0.0f));
+      max(V(0.0f), V::load(parts[k]) + phase * V::load(parts[k + 3]) + ground).store(out[k]);
+    }
+  }
+}
+
+// The segment x -> y = x + d v, d = min(length, d_end), per pixel from the frame tables:
+//   T = exp(-tau), tau bilinear in (row of the ray's half, distance) of the transmittance table;
+//   the parts P(x, y) = P(x) - T P(y) trilinear in (row, azimuth, distance) of the in-scatter
+//   volume, the same cells in (row, distance);
+//   S(x, y) = max(P_rest + P_M(nu) P_M, 0), the Mie phase at the pixel's own nu.
+// T = 1, S = 0 where d <= 0.
+template <FloatVector V>
+void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) {
+  constexpr int L = V::kLanes;
+  const V zero(0.0f), one(1.0f);
+  const int nd = f.distances, nphi = f.inscatter_phi;
+  for (int i = 0; i < views.padded_count(); i += L) {
+    const ViewRay<V> v = view_ray<V>(f, views, i);
+    const V length = V::load(views.length_m + i);
+    const V d_clip = min(v.d_end, length);  // min(a, b) returns b where a is NaN: the length
+    const V valid = (length > zero) & (d_clip > zero);
+    const V d = select(valid, d_clip, zero);
+    SegmentCells<V> seg;
+    segment_cells(f, v, d, seg);
+    V iphi, wphi;
+    axis_cell_lanes(v.u_phi, nphi, iphi, wphi);
+    alignas(32) float c_iphi[L], c_wphi[L];
+    iphi.store(c_iphi), wphi.store(c_wphi);
+
+    alignas(32) float depth[3][L], parts[6][L];
+    for (int l = 0; l < L; ++l) {
+      float tau[3];
+      read_depth(f, seg, l, tau);
+      for (int k = 0; k < 3; ++k) depth[k][l] = tau[k];
+      // The volume's 8 corners, (row, phi) = 00, 01, 10, 11, each the blend of its distance nodes
+      // j and j + 1 (adjacent: j is the fastest index), from a sum of 0 in that order.
+      const int row0 = static_cast<int>(seg.row[l]), phi0 = static_cast<int>(c_iphi[l]);
+      const float wr = seg.row_w[l], wp = c_wphi[l];
+      f.inscatter_cells_ready->ensure(static_cast<std::size_t>(row0) * nphi + phi0, [&] { ensure_inscatter_cell(f, row0, phi0); });
+#if defined(__AVX2__)
+      Float8 acc(0.0f);
+#else
+      Float4 acc_lo(0.0f), acc_hi(0.0f);
+#endif
+      for (int corner = 0; corner < 4; ++corner) {
+        const int dm = corner >> 1, dp = corner & 1;
+        const float w = (dm ? wr : 1.0f - wr) * (dp ? wp : 1.0f - wp);
+        const float wj = seg.wj[dm][l];
+        const float* q = f.inscatter + 8 * ((static_cast<std::size_t>(row0 + dm) * nphi + phi0 + dp) * nd + static_cast<int>(seg.j[dm][l]));
+#if defined(__AVX2__)
+        acc = acc + Float8(w) * (Float8::load(q) * Float8(1.0f - wj) + Float8::load(q + 8) * Float8(wj));
+#else
+        acc_lo = acc_lo + Float4(w) * (Float4::load(q) * Float4(1.0f - wj) + Float4::load(q + 8) * Float4(wj));
+        acc_hi = acc_hi + Float4(w) * (Float4::load(q + 4) * Float4(1.0f - wj) + Float4::load(q + 12) * Float4(wj));
+#endif
+      }
+      alignas(32) float a8[8];
+#if defined(__AVX2__)
+      acc.store(a8);
+#else
+      acc_lo.store(a8), acc_hi.store(a8 + 4);
+#endif
+      for (int k = 0; k < 6; ++k) parts[k][l] = a8[k];
+    }
+
     const V phase = mie_phase(f, v.nu);
     float* t_out[3] = {transmittance.r + i, transmittance.g + i, transmittance.b + i};
     float* s_out[3] = {inscatter.r + i, inscatter.g + i, inscatter.b + i};
     for (int k = 0; k < 3; ++k) {
       const V t = min(fast_exp(-V::load(depth[k])), one);
-      const V s = max(zero, V::load(sx[k]) - t * V::load(sy[k]) + phase * (V::load(sx[k + 3]) - t * V::load(sy[k + 3])));
+      const V s = max(zero, V::load(parts[k]) + phase * V::load(parts[k + 3]));
       select(valid, t, one).store(t_out[k]);
       select(valid, s, zero).store(s_out[k]);
     }
@@ -310,6 +400,34 @@ void precomputed_sky_batch(const PixelFrame& f, const ViewBatch& views, RgbBatch
 }
 void precomputed_segment_batch(const PixelFrame& f, const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter) {
   precomputed_segment_lanes<FloatV>(f, views, transmittance, inscatter);
+}
+
+// The block's nodes: views at the row's cosine and the azimuth phi_k = pi k / (n - 1), lengths
+// D_row (j / (n - 1))^2 (the transmittance table's distances).
+void compute_inscatter_block(const PixelFrame& f, int row, int phi) {
+  const int nd = f.distances;
+  const double mu = f.row_cosine[row], sin_v = std::sqrt(std::max(0.0, 1.0 - mu * mu));
+  const double phi_rad = kPi * phi / (f.inscatter_phi - 1);
+  const double D = f.row_length_m[row];
+  ViewBatch views;
+  for (int j = 0; j < nd; ++j) {
+    const double x = static_cast<double>(j) / (nd - 1);
+    views.push(static_cast<float>(sin_v * std::cos(phi_rad)), static_cast<float>(sin_v * std::sin(phi_rad)), static_cast<float>(mu),
+               static_cast<float>(D * x * x));
+  }
+  views.pad();
+  alignas(32) float parts[8 * ViewBatch::kCapacity];
+  segment_parts_lanes<FloatV>(f, views, parts);
+  std::copy(parts, parts + 8 * nd, f.inscatter + 8 * (static_cast<std::size_t>(row) * f.inscatter_phi + phi) * nd);
+}
+
+// A cell's four blocks: (row, phi), (row, phi + 1), (row + 1, phi), (row + 1, phi + 1). Why a
+// flag a cell as well as a block: a pixel then checks one flag instead of four.
+void ensure_inscatter_cell(const PixelFrame& f, int row, int phi) {
+  for (int corner = 0; corner < 4; ++corner) {
+    const int r = row + (corner >> 1), p = phi + (corner & 1);
+    f.inscatter_ready->ensure(static_cast<std::size_t>(r) * f.inscatter_phi + p, [&] { compute_inscatter_block(f, r, p); });
+  }
 }
 
 template void precomputed_sky_lanes<Float4>(const PixelFrame&, const ViewBatch&, RgbBatch&);

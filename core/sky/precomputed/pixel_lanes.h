@@ -20,6 +20,7 @@
 #include <cstddef>
 
 #include "core/common/float_lanes.h"
+#include "core/common/once_each.h"
 #include "core/sky/atmosphere_model.h"
 #include "core/sky/precomputed/table_lookup.h"
 
@@ -45,10 +46,20 @@ struct PixelFrame {
   const float* sky;
   int sky_mu, sky_phi;
   // The transmittance table: [row][distance], 3 optical depths, and at least one float of padding
-  // after the last node; per row its length (m).
+  // after the last node; per row its length (m) and 1 / length (0 for a row of length 0).
   const float* depth;
   const float* row_length_m;
+  const float* row_length_inv;
+  float ground_rows_inv, sky_rows_inv;  // 1 / (1 + mu_h), 1 / (1 - mu_h): the rows' axis in each half
   int rows_per_half, distances;
+  // The in-scatter volume: [row][phi node][distance], 8 floats (rest Rgb, M Rgb, 2 of padding),
+  // the rows and distances of the transmittance table's, inscatter_phi azimuths uniform in [0, pi];
+  // a (row, phi) block computed on first read (inscatter_ready), from the rows' cosines.
+  float* inscatter;
+  const OnceEach* inscatter_ready;        // a flag a block, [row][phi]
+  const OnceEach* inscatter_cells_ready;  // a flag a cell of four blocks, [row][phi] of its first
+  const double* row_cosine;
+  int inscatter_phi;
   // The 4D table of rest and M (6 floats a node).
   const float* air;
   TableAxes axes;
@@ -61,6 +72,12 @@ void precomputed_sky_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch
 // Aerial perspective of the views' segments (atmosphere_model.h: segment).
 template <FloatVector V>
 void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter);
+// Computes the in-scatter volume's (row, phi) block of distances, each node the rest and M parts
+// of its segment from the 4D table (pixel_lanes.cpp, segment_parts_lanes); the per-pixel path
+// calls it through inscatter_ready for the blocks it reads, prepare() never.
+void compute_inscatter_block(const PixelFrame& f, int row, int phi);
+// Computes (through inscatter_ready) the blocks of the cell (row, row + 1) x (phi, phi + 1).
+void ensure_inscatter_cell(const PixelFrame& f, int row, int phi);
 // The two on the build's widest lanes (FloatV of pixel_lanes.cpp, compiled with the kernels' options).
 void precomputed_sky_batch(const PixelFrame& f, const ViewBatch& views, RgbBatch& radiance);
 void precomputed_segment_batch(const PixelFrame& f, const ViewBatch& views, RgbBatch& transmittance, RgbBatch& inscatter);

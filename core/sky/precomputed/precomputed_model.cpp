@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include <tbb/parallel_for.h>
 
@@ -248,7 +249,11 @@ void PrecomputedModel::build_frame_tables() {
   // Transmittance table.
   f.sizes = settings_.frame;
   const int half = f.sizes.rows_per_half, rows = 2 * half, nd = f.sizes.distances;
+  if (!(nd <= ViewBatch::kCapacity && nd >= 2 && half >= 2 && f.sizes.azimuths >= 2))
+    throw std::invalid_argument("precomputed: frame table sizes out of range (distances 2-256, rows and azimuths >= 2)");
   f.row_length_m.assign(rows, 0.0);
+  f.row_length_inv.assign(rows, 0.0);
+  f.row_cosine.assign(rows, 0.0);
   f.depth.assign(3 * static_cast<std::size_t>(rows) * nd + 4, 0.0f);  // + padding (pixel_lanes.h)
   const double Rg = b.ground_m, q = Rg / r_m_, mu_h = -std::sqrt(std::max(0.0, 1.0 - q * q));
   f.horizon_cosine = mu_h;
@@ -258,6 +263,8 @@ void PrecomputedModel::build_frame_tables() {
     mu = std::clamp(ground ? std::min(mu, mu_h - 1e-7) : std::max(mu, mu_h + 1e-7), -1.0, 1.0);
     const double D = std::max(0.0, atm_.distance_to_boundary_m(r_m_, mu));
     f.row_length_m[row] = static_cast<float>(D);
+    f.row_length_inv[row] = D > 0.0 ? static_cast<float>(1.0 / D) : 0.0f;
+    f.row_cosine[row] = mu;
     for (int j = 1; j < nd; ++j) {
       const double x = static_cast<double>(j) / (nd - 1);
       float t[3];
@@ -266,7 +273,21 @@ void PrecomputedModel::build_frame_tables() {
       for (int k = 0; k < 3; ++k) out[k] = -std::log(std::max(t[k], 1e-30f));
     }
   });
+  // In-scatter volume: its blocks are computed when first read (pixel_lanes.h).
+  const int nphi = f.sizes.azimuths;
+  const std::size_t blocks = static_cast<std::size_t>(rows) * nphi;
+  f.inscatter.resize(8 * blocks * nd);
+  for (OnceEach* flags : {&f.inscatter_ready, &f.inscatter_cells_ready}) {
+    if (flags->size() == blocks) flags->reset(); else *flags = OnceEach(blocks);
+  }
   build_pixel_frame();
+}
+
+void PrecomputedModel::fill_inscatter_volume() const {
+  const int nphi = frame_.sizes.azimuths;
+  tbb::parallel_for(0, static_cast<int>(inscatter_blocks()), [&](int b) {
+    frame_.inscatter_ready.ensure(static_cast<std::size_t>(b), [&] { compute_inscatter_block(pixel_, b / nphi, b % nphi); });
+  });
 }
 
 // The per-pixel path's constants (pixel_lanes.h), in double here and rounded once to float.
@@ -291,8 +312,12 @@ void PrecomputedModel::build_pixel_frame() {
   p.phase_g = static_cast<float>(g);
   p.phase_k = static_cast<float>(3.0 / (8.0 * kPi) * (1.0 - g * g) / (2.0 + g * g));
   p.sky = frame_.sky.data(), p.sky_mu = frame_.sky_mu, p.sky_phi = frame_.sky_phi;
-  p.depth = frame_.depth.data(), p.row_length_m = frame_.row_length_m.data();
+  p.depth = frame_.depth.data(), p.row_length_m = frame_.row_length_m.data(), p.row_length_inv = frame_.row_length_inv.data();
+  p.ground_rows_inv = static_cast<float>(1.0 / std::max(1e-12, 1.0 + frame_.horizon_cosine));
+  p.sky_rows_inv = static_cast<float>(1.0 / std::max(1e-12, 1.0 - frame_.horizon_cosine));
   p.rows_per_half = frame_.sizes.rows_per_half, p.distances = frame_.sizes.distances;
+  p.inscatter = frame_.inscatter.data(), p.inscatter_ready = &frame_.inscatter_ready, p.inscatter_cells_ready = &frame_.inscatter_cells_ready, p.row_cosine = frame_.row_cosine.data();
+  p.inscatter_phi = frame_.sizes.azimuths;
   p.air = tables_->air.data();
   p.axes = main_axes(tables_->sizes);
   const std::size_t step_phi = 6 * static_cast<std::size_t>(p.axes.mu), step_s = step_phi * p.axes.phi, step_r = step_s * p.axes.mu_s;

@@ -69,6 +69,11 @@ class PrecomputedModel : public AtmosphereModel {
   Rgb sky_radiance_direct(const glm::dvec3& view_sun_frame) const;
   SegmentLight segment_direct(const glm::dvec3& view_sun_frame, double length_m) const;
   double last_prepare_ms() const { return prepare_ms_; }
+  // The in-scatter volume's blocks (frame_tables.h): how many the frame has computed so far, of
+  // how many, and all of them at once (tests, benchmarks: the cost of a whole volume).
+  std::size_t inscatter_blocks_ready() const { return frame_.inscatter_ready.ready_count(); }
+  std::size_t inscatter_blocks() const { return frame_.inscatter_ready.size(); }
+  void fill_inscatter_volume() const;
   // What the per-pixel path reads for the prepared frame (pixel_lanes.h; the lane-width test).
   const PixelFrame& pixel_frame() const { return pixel_; }
 

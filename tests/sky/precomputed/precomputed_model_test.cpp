@@ -3,6 +3,7 @@
 // per frame, batch forms equal to the per-direction ones, finite and bounded answers everywhere.
 #include "core/sky/precomputed/precomputed_model.h"
 
+#include <cstring>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -137,6 +138,42 @@ TEST(PrecomputedModel, BatchEqualsPerDirection) {
       EXPECT_EQ(t.at(i).g, l.transmittance.g) << i;
       EXPECT_EQ(s.at(i).r, l.inscatter.r) << i;
       EXPECT_EQ(s.at(i).b, l.inscatter.b) << i;
+    }
+  }
+}
+
+// The in-scatter volume's blocks are computed when a pixel first reads them: a frame that reads
+// some of them, then a frame of another observer and sun read lazily, give the bits of that frame
+// with its whole volume computed first (a block read before it is computed, or left over from the
+// previous frame, or depending on which blocks were computed before it, would not); and a narrow
+// view computes only some of the blocks.
+TEST(PrecomputedModel, VolumeReadLazilyGivesTheBitsOfTheWholeVolume) {
+  ViewBatch wide, narrow;
+  for (int i = 0; i < 251; ++i) {
+    const glm::dvec3 v = direction(180.0 * i / 250.0, 41.0 * i);
+    wide.push(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z), 5.0f + 2500.0f * i);
+    const glm::dvec3 n = direction(85.0 + 10.0 * (i % 16) / 15.0, 100.0 + 20.0 * (i / 16) / 15.0);
+    narrow.push(static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z), 100.0f + 700.0f * i);
+  }
+  wide.pad(), narrow.pad();
+  PrecomputedModel lazy(AtmosphereParameters{}, coarse()), whole(AtmosphereParameters{}, coarse());
+  RgbBatch t, s, t_whole, s_whole;
+  lazy.prepare({1500.0, 40.0 * kDegToRad});
+  lazy.segment_batch(narrow, t, s);
+  EXPECT_GT(lazy.inscatter_blocks_ready(), 0u);
+  EXPECT_LT(lazy.inscatter_blocks_ready(), lazy.inscatter_blocks() / 4);
+  for (const SkyConditions c : {SkyConditions{9000.0, 75.0 * kDegToRad}, SkyConditions{0.0, 92.0 * kDegToRad}}) {
+    lazy.prepare(c);
+    EXPECT_EQ(lazy.inscatter_blocks_ready(), 0u);
+    lazy.segment_batch(wide, t, s);
+    whole.prepare(c);
+    whole.fill_inscatter_volume();
+    EXPECT_EQ(whole.inscatter_blocks_ready(), whole.inscatter_blocks());
+    whole.segment_batch(wide, t_whole, s_whole);
+    for (int i = 0; i < wide.count; ++i) {
+      const Rgb a = s.at(i), b = s_whole.at(i), ta = t.at(i), tb = t_whole.at(i);
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << c.observer_altitude_m << " view " << i << ": " << a.g << " vs " << b.g;
+      ASSERT_EQ(std::memcmp(&ta, &tb, sizeof ta), 0) << i;
     }
   }
 }
