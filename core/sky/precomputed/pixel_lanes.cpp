@@ -62,12 +62,13 @@ template <FloatVector V>
   v.nu = select(some, max(min((x * V(f.sin_s) + z * V(f.mu_s)) * inv, V(1.0f)), V(-1.0f)), V(f.mu_s));
   const V r(f.r_m), mu_h(f.mu_h), zero(0.0f), tiny(1e-30f);
   v.meets = (v.mu < zero) & (v.mu <= mu_h);
-  const V r_mu = r * v.mu;
-  const V disc_ground = max(zero, (r * r) * ((v.mu - mu_h) * (v.mu + mu_h)));
-  const V d_ground = V(f.rho2_m2) / max(sqrt(disc_ground) - r_mu, tiny);
-  const V root_top = sqrt(r_mu * r_mu + V(f.top_minus_r2_m2));
-  const V d_top = select(v.mu >= zero, V(f.top_minus_r2_m2) / max(r_mu + root_top, tiny), root_top - r_mu);
-  v.d_end = select(v.meets, d_ground, d_top);
+  // d_ground = rho^2 / (sqrt(disc_ground) - r mu); d_top = c / (r mu + sqrt(r^2 mu^2 + c)) for
+  // mu >= 0, sqrt(r^2 mu^2 + c) - r mu below (pixel_lanes.h): each lane's own operands selected
+  // first, so that a group of views takes one square root and one division, not two of each.
+  const V r_mu = r * v.mu, c(f.top_minus_r2_m2);
+  const V root = sqrt(select(v.meets, max(zero, (r * r) * ((v.mu - mu_h) * (v.mu + mu_h))), r_mu * r_mu + c));
+  const V quotient = select(v.meets, V(f.rho2_m2), c) / max(select(v.meets, root - r_mu, r_mu + root), tiny);
+  v.d_end = select(v.meets | (v.mu >= zero), quotient, root - r_mu);
   const V u_ground = (v.d_end - V(f.altitude_m)) * V(f.ground_half_inv);
   const V u_sky = (v.d_end - V(f.to_top_m)) * V(f.sky_half_inv);
   v.u_mu = max(min(select(v.meets, u_ground, u_sky), V(1.0f)), zero);
@@ -78,8 +79,20 @@ template <FloatVector V>
 // The sky slice's cell of a group of views, per lane: node indices and weights.
 template <FloatVector V>
 struct SliceCells {
-  alignas(32) float mu_node[V::kLanes], mu_w[V::kLanes], phi_node[V::kLanes], phi_w[V::kLanes];
+  alignas(32) float mu_node[V::kLanes], phi_node[V::kLanes];
+  alignas(32) float w[4][V::kLanes];  // corner (mu, phi) = 00, 01, 10, 11: bilinear_weights
 };
+
+// The four corner weights of a bilinear cell on lanes, corner (a, b) = 00, 01, 10, 11:
+// ((a ? wa : 1 - wa) (b ? wb : 1 - wb)), the product the scalar form takes.
+template <FloatVector V>
+void bilinear_weights(V wa, V wb, float out[4][V::kLanes]) {
+  const V one(1.0f);
+  ((one - wa) * (one - wb)).store(out[0]);
+  ((one - wa) * wb).store(out[1]);
+  (wa * (one - wb)).store(out[2]);
+  (wa * wb).store(out[3]);
+}
 
 template <FloatVector V>
 void slice_cells(const PixelFrame& f, const ViewRay<V>& v, SliceCells<V>& c) {
@@ -88,7 +101,8 @@ void slice_cells(const PixelFrame& f, const ViewRay<V>& v, SliceCells<V>& c) {
   axis_cell_lanes(v.u_mu, half, im, wm);
   im = im + select(v.meets, V(0.0f), V(static_cast<float>(half)));
   axis_cell_lanes(v.u_phi, f.sky_phi, ip, wp);
-  im.store(c.mu_node), wm.store(c.mu_w), ip.store(c.phi_node), wp.store(c.phi_w);
+  im.store(c.mu_node), ip.store(c.phi_node);
+  bilinear_weights(wm, wp, c.w);
 }
 
 // Bilinear read of the slice's nodes at lane `l`: the rest and M parts (6 floats) and, for the
@@ -98,11 +112,10 @@ void slice_cells(const PixelFrame& f, const ViewRay<V>& v, SliceCells<V>& c) {
 template <FloatVector V>
 void read_slice(const PixelFrame& f, const SliceCells<V>& c, int l, bool ground, float out[9]) {
   const int im = static_cast<int>(c.mu_node[l]), ip = static_cast<int>(c.phi_node[l]);
-  const float wm = c.mu_w[l], wp = c.phi_w[l];
   Float4 a(0.0f), b(0.0f), g(0.0f);
   for (int corner = 0; corner < 4; ++corner) {
     const int dm = corner >> 1, dp = corner & 1;
-    const Float4 w((dm ? wm : 1.0f - wm) * (dp ? wp : 1.0f - wp));
+    const Float4 w(c.w[corner][l]);
     const float* v = f.sky + 9 * (static_cast<std::size_t>(im + dm) * f.sky_phi + ip + dp);
     a = a + w * Float4::load(v);
     b = b + w * Float4::load(v + 2);
@@ -344,8 +357,10 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
     segment_cells(f, v, d, seg);
     V iphi, wphi;
     axis_cell_lanes(v.u_phi, nphi, iphi, wphi);
-    alignas(32) float c_iphi[L], c_wphi[L];
-    iphi.store(c_iphi), wphi.store(c_wphi);
+    alignas(32) float c_iphi[L], c_w[4][L], c_wj_below[2][L];
+    iphi.store(c_iphi);
+    bilinear_weights(V::load(seg.row_w), wphi, c_w);
+    for (int dm = 0; dm < 2; ++dm) (one - V::load(seg.wj[dm])).store(c_wj_below[dm]);
 
     alignas(32) float depth[3][L], parts[6][L];
     for (int l = 0; l < L; ++l) {
@@ -355,7 +370,6 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
       // The volume's 8 corners, (row, phi) = 00, 01, 10, 11, each the blend of its distance nodes
       // j and j + 1 (adjacent: j is the fastest index), from a sum of 0 in that order.
       const int row0 = static_cast<int>(seg.row[l]), phi0 = static_cast<int>(c_iphi[l]);
-      const float wr = seg.row_w[l], wp = c_wphi[l];
       f.inscatter_cells_ready->ensure(static_cast<std::size_t>(row0) * nphi + phi0, [&] { ensure_inscatter_cell(f, row0, phi0); });
 #if defined(__AVX2__)
       Float8 acc(0.0f);
@@ -364,14 +378,13 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
 #endif
       for (int corner = 0; corner < 4; ++corner) {
         const int dm = corner >> 1, dp = corner & 1;
-        const float w = (dm ? wr : 1.0f - wr) * (dp ? wp : 1.0f - wp);
-        const float wj = seg.wj[dm][l];
+        const float w = c_w[corner][l], wj = seg.wj[dm][l], wj_below = c_wj_below[dm][l];
         const float* q = f.inscatter + 8 * ((static_cast<std::size_t>(row0 + dm) * nphi + phi0 + dp) * nd + static_cast<int>(seg.j[dm][l]));
 #if defined(__AVX2__)
-        acc = acc + Float8(w) * (Float8::load(q) * Float8(1.0f - wj) + Float8::load(q + 8) * Float8(wj));
+        acc = acc + Float8(w) * (Float8::load(q) * Float8(wj_below) + Float8::load(q + 8) * Float8(wj));
 #else
-        acc_lo = acc_lo + Float4(w) * (Float4::load(q) * Float4(1.0f - wj) + Float4::load(q + 8) * Float4(wj));
-        acc_hi = acc_hi + Float4(w) * (Float4::load(q + 4) * Float4(1.0f - wj) + Float4::load(q + 12) * Float4(wj));
+        acc_lo = acc_lo + Float4(w) * (Float4::load(q) * Float4(wj_below) + Float4::load(q + 8) * Float4(wj));
+        acc_hi = acc_hi + Float4(w) * (Float4::load(q + 4) * Float4(wj_below) + Float4::load(q + 12) * Float4(wj));
 #endif
       }
       alignas(32) float a8[8];
