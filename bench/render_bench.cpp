@@ -29,6 +29,7 @@
 
 #include <sys/resource.h>
 
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -216,6 +217,37 @@ void frames(benchmark::State& state, const std::string& model_name, bool in_moti
 void BM_Frame(benchmark::State& state, const std::string& model_name) { frames(state, model_name, false); }
 void BM_FrameInMotion(benchmark::State& state, const std::string& model_name) { frames(state, model_name, true); }
 
+// precomputed's per-frame tables at a new observer every iteration (the flight's conditions in
+// turn): prepare() (the sky slice, the transmittance table) and then the whole in-scatter volume,
+// which a frame computes only in part (BM_FrameInMotion's volume_blocks); counters prepare_ms and
+// volume_ms, block_us (one block of the volume, derived).
+void BM_PrecomputedFrameTables(benchmark::State& state) {
+  tbb::global_control threads(tbb::global_control::max_allowed_parallelism, static_cast<std::size_t>(state.range(0)));
+  Fixture& f = fixture();
+  sr::ModelBuildOptions build;
+  build.atmosphere = f.scene.atmosphere;
+  const auto model = sr::make_model("precomputed", build);
+  auto& m = dynamic_cast<sr::PrecomputedModel&>(*model);
+  std::size_t k = 0;
+  double prepare_ms = 0, volume_ms = 0;
+  const auto conditions = [&](std::size_t i) { return f.flight_setups[i % f.flight_setups.size()].conditions; };
+  m.prepare(conditions(f.flight_setups.size() - 1));
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    m.prepare(conditions(k++));
+    const auto t1 = std::chrono::steady_clock::now();
+    m.fill_inscatter_volume();
+    const auto t2 = std::chrono::steady_clock::now();
+    prepare_ms += std::chrono::duration<double, std::milli>(t1 - t0).count();
+    volume_ms += std::chrono::duration<double, std::milli>(t2 - t1).count();
+    state.SetIterationTime(std::chrono::duration<double>(t2 - t0).count());
+  }
+  const double n = double(state.iterations());
+  state.counters["prepare_ms"] = prepare_ms / n;
+  state.counters["volume_ms"] = volume_ms / n;
+  state.counters["block_us"] = 1000.0 * volume_ms / n / double(m.inscatter_blocks());
+}
+
 // The demo's first frame rendered with `thesis` (what a flight writes), for the writers.
 const sr::FrameImage& rendered_frame() {
   static const sr::FrameImage image = [] {
@@ -286,6 +318,7 @@ BENCHMARK_CAPTURE(BM_FrameInMotion, none, std::string("none"))->Arg(1)->Arg(2)->
 BENCHMARK_CAPTURE(BM_FrameInMotion, thesis, std::string("thesis"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_FrameInMotion, precomputed, std::string("precomputed"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_FrameInMotion, reference, std::string("reference"))->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
+BENCHMARK(BM_PrecomputedFrameTables)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK_CAPTURE(BM_WriteExr, none, std::string("none"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WriteExr, rle, std::string("rle"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_WriteExr, zips, std::string("zips"))->Unit(benchmark::kMillisecond);
