@@ -1,6 +1,6 @@
 #pragma once
 // FrameTables: what prepare() derives from the precomputed tables for one observer radius and sun,
-// so that a pixel reads a 2D or 3D table instead of two 4D ones (precomputed_model.h):
+// so that a pixel reads 2D and 3D tables instead of 4D ones (precomputed_model.h):
 //
 //   * the sky slice: the 4D tables at the frame's (r, mu_s), on their own (mu, phi) nodes,
 //     i.e. only the bilinear weights of r and mu_s applied once per frame; reading the slice
@@ -8,12 +8,16 @@
 //   * the transmittance table: T(x, y) over the view's mu and the distance d along it (it does
 //     not depend on the azimuth), as optical depths -ln T per channel, from the optical columns
 //     (precomputed_model.cpp, transmittance_of); rows in two halves (rays to the ground and to the
-//     top), quadratic in mu away from the geometric horizon (transmittance_row_cosine), distances d_j = D_row (j / (n - 1))^2 with
-//     D_row the row's distance to the ground or the top, denser near the observer where terrain is.
-//     Why not a 3D table of the whole segment (mu, phi, d) as Hillaire 2020's aerial-perspective
-//     volume: 32 x 2 rows, 16 azimuths and 32 distances took 10-20 ms per frame (two 4D reads per
-//     node) and its interpolation tripled the in-scatter's error (p90 of the relative error over
-//     the accuracy test's segments 0.08 -> 0.2-0.3); the pixel reads S(y) from the 4D table instead.
+//     top), quadratic in mu away from the geometric horizon (transmittance_row_cosine), distances
+//     d_j = D_row (j / (n - 1))^2 with D_row the row's distance to the ground or the top, denser
+//     near the observer where terrain is;
+//   * the in-scatter volume (Hillaire 2020's aerial-perspective volume, in sun-frame directions):
+//     over the transmittance table's rows and distances and `azimuths` azimuths uniform in
+//     [0, pi], the rest and single-Mie parts of the segment's in-scatter, P(x) - T(x, y) P(y),
+//     each node from the slice, the transmittance table and the 4D table at y (pixel_lanes.h,
+//     compute_inscatter_block). The Mie phase is applied per pixel, at its own nu.
+//     Computed block by block when first read, not in prepare(): a frame pays for the directions
+//     it looks in (about a fifth of the blocks for the benchmark flight's frames).
 //
 // Every node is independent of the others (parallel, the same bits whatever the thread count).
 #include <vector>

@@ -7,11 +7,14 @@
 //     T(x, y) from the additive optical columns, N(x, y) = N_top(x) - N_top(y) (rays to the top;
 //       the reversed rays' for the ground), exp(-tau) collapsed to Rgb as the reference does
 //     S(x, y) = S(x) - T(x, y) S(y),   S = rest + P_M(nu) M   (Bruneton's difference, both ends
-//       read in the half of x's ray: to the ground or to the top)
+//       read in the half of x's ray: to the ground or to the top), per part (rest, M) on the nodes
+//       of a per-frame in-scatter volume over (mu, azimuth, d) and read trilinearly, P_M at the
+//       pixel's own nu
 //   Bruneton & Neyret 2008's blend of the rays mu_h -+ eps for near-horizontal segments is only in
 //   the direct 4D path (segment_direct, horizon_band, off by default; docs/precomputed-model.md).
 // prepare() derives the frame's small tables from them (frame_tables.h: a 2D sky slice and a 2D
-// transmittance table over (mu, d), 1-2 ms); the 4D tables are built once, at the first prepare()
+// transmittance table over (mu, d), 1-2.5 ms; the in-scatter volume's blocks as pixels read them);
+// the 4D tables are built once, at the first prepare()
 // (from the reference solver of the atmosphere, itself loaded from or stored into the disk cache),
 // or read from the disk cache.
 #include <filesystem>
@@ -29,7 +32,7 @@
 namespace skyrender {
 
 // Version of what the tables hold and how they are read (part of the cache key and identity).
-inline constexpr int kPrecomputedTablesVersion = 3;  // 3: sun axis piecewise linear in angle
+inline constexpr int kPrecomputedTablesVersion = 4;  // 3: sun axis piecewise linear in angle; 4: segments from the in-scatter volume
 
 struct PrecomputedModelSettings {
   std::filesystem::path cache_dir;  // tables (the reference's and these); empty = no disk cache
