@@ -178,6 +178,16 @@ void read_air(const PixelFrame& f, std::size_t node, const float (&w)[8][V::kLan
 #endif
 }
 
+// A group of segments' length d = min(length, d_end) (clipped at the ground or the top) and the
+// lanes with a segment at all (length > 0 and d > 0; d = 0 elsewhere).
+template <FloatVector V>
+[[gnu::always_inline]] inline void segment_length(const ViewBatch& views, const ViewRay<V>& v, int i, V& valid, V& d) {
+  const V zero(0.0f), length = V::load(views.length_m + i);
+  const V d_clip = min(v.d_end, length);  // min(a, b) returns b where a is NaN: the length
+  valid = (length > zero) & (d_clip > zero);
+  d = select(valid, d_clip, zero);
+}
+
 // The cells of a group of segments in the frame's (row, distance) tables, the transmittance
 // table's and the in-scatter volume's (frame_tables.h), per lane: the row of the ray's half
 // (quadratic in mu away from the horizon) and its weight, and in each of the two rows the distance
@@ -242,10 +252,8 @@ void segment_parts_lanes(const PixelFrame& f, const ViewBatch& views, float* par
   const TableAxes& a = f.axes;
   for (int i = 0; i < views.padded_count(); i += L) {
     const ViewRay<V> v = view_ray<V>(f, views, i);
-    const V length = V::load(views.length_m + i);
-    const V d_clip = min(v.d_end, length);  // min(a, b) returns b where a is NaN: the length
-    const V valid = (length > zero) & (d_clip > zero);
-    const V d = select(valid, d_clip, zero);
+    V valid, d;
+    segment_length(views, v, i, valid, d);
     SliceCells<V> cells;
     slice_cells(f, v, cells);
     SegmentCells<V> seg;
@@ -349,10 +357,8 @@ void precomputed_segment_lanes(const PixelFrame& f, const ViewBatch& views, RgbB
   const int nd = f.distances, nphi = f.inscatter_phi;
   for (int i = 0; i < views.padded_count(); i += L) {
     const ViewRay<V> v = view_ray<V>(f, views, i);
-    const V length = V::load(views.length_m + i);
-    const V d_clip = min(v.d_end, length);  // min(a, b) returns b where a is NaN: the length
-    const V valid = (length > zero) & (d_clip > zero);
-    const V d = select(valid, d_clip, zero);
+    V valid, d;
+    segment_length(views, v, i, valid, d);
     SegmentCells<V> seg;
     segment_cells(f, v, d, seg);
     V iphi, wphi;
